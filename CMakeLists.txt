@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because Debian's VTK 9.1 package needs MPI::MPI_C (see cmake/Dependencies.cmake).
+project(rgbdtrack VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RGBD_WERROR "Treat compiler warnings as errors" OFF)
+option(RGBD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RGBD_BUILD_TESTS "Build the tests" ON)
+option(RGBD_BUILD_GUI "Build the Qt user interface" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Dependencies)
+include(RgbdHelpers)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+if(RGBD_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(RGBD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Headers are included by project path ("tracking/box.h").
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(tracking)
+add_subdirectory(annotation)
+if(RGBD_BUILD_GUI)
+  add_subdirectory(resources)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(RGBD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

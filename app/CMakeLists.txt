@@ -1,0 +1,13 @@
+add_executable(rgbdtrack
+  main.cc
+  progress_bar.cc
+  synth_command.cc
+  annotate_command.cc
+  info_command.cc
+  eval_command.cc
+)
+target_link_libraries(rgbdtrack PRIVATE rgbd_tracking CLI11::CLI11)
+if(RGBD_BUILD_GUI)
+  target_link_libraries(rgbdtrack PRIVATE rgbd_ui)
+  target_compile_definitions(rgbdtrack PRIVATE RGBD_WITH_GUI=1)
+endif()

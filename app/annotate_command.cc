@@ -1,0 +1,120 @@
+// rgbdtrack annotate [SEQ]: the annotator window, on SEQ or the demo sequence.
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "app/command.h"
+
+#ifdef RGBD_WITH_GUI
+#include <QApplication>
+#include <QTimer>
+
+#include "ui/main_window.h"
+#include "ui/resources.h"
+#include "ui/sequence_controller.h"
+#endif
+
+namespace rgbd::app {
+namespace {
+
+struct AnnotateOptions {
+  std::string sequence;  // empty: the demo sequence
+  std::string demo_dir;  // where the demo is generated on first run
+  int quit_after_ms = 0;  // for scripted runs and screenshots
+  std::string screenshot;  // save the window here once the sequence shows, then quit
+};
+
+std::filesystem::path DefaultDemoDir() {
+  std::filesystem::path cache;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
+    cache = xdg;
+  } else if (const char* home = std::getenv("HOME"); home && *home) {
+    cache = std::filesystem::path(home) / ".cache";
+  } else {
+    cache = std::filesystem::temp_directory_path();
+  }
+  return cache / "rgbdtrack" / "demo";
+}
+
+bool HaveDisplay() {
+  for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
+    const char* value = std::getenv(name);
+    if (value && *value) return true;
+  }
+  return false;
+}
+
+int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
+#ifdef RGBD_WITH_GUI
+  if (!HaveDisplay()) {
+    std::cerr << "rgbdtrack annotate: no display (DISPLAY is not set), so the annotator "
+                 "window cannot open.\n"
+                 "  Run it on a desktop, or under a virtual display:  xvfb-run -a "
+                 "rgbdtrack annotate\n"
+                 "  The headless subcommands work without one, e.g.:  rgbdtrack synth --out "
+                 "DIR   (see rgbdtrack --help)\n";
+    return 2;
+  }
+  QApplication application(argc, argv);
+  QApplication::setOrganizationName("rgbdtrack");
+  QApplication::setApplicationName("rgbdtrack");
+  ui::InitResources();
+  ui::MainWindow window;
+  window.show();
+  if (options.sequence.empty()) {
+    window.OpenDemo(QString::fromStdString(options.demo_dir));
+  } else {
+    window.OpenSequence(QString::fromStdString(options.sequence));
+  }
+  if (!options.screenshot.empty()) {
+    const QString file = QString::fromStdString(options.screenshot);
+    const auto grab = [&window, file] {
+      QTimer::singleShot(800, &window, [&window, file] {
+        if (!window.grab().save(file)) std::cerr << "could not write " << file.toStdString() << "\n";
+        window.close();
+      });
+    };
+    if (window.controller()->IsOpen()) {
+      grab();
+    } else {
+      QObject::connect(window.controller(), &ui::SequenceController::opened, &window, grab);
+    }
+  }
+  if (options.quit_after_ms > 0) {
+    QTimer::singleShot(options.quit_after_ms, &window, &QWidget::close);
+  }
+  return application.exec();
+#else
+  (void)options;
+  (void)argc;
+  (void)argv;
+  std::cerr << "rgbdtrack annotate: this build has no GUI (built with RGBD_BUILD_GUI=OFF)\n";
+  return 2;
+#endif
+}
+
+}  // namespace
+
+void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv) {
+  auto options = std::make_shared<AnnotateOptions>();
+  options->demo_dir = DefaultDemoDir().string();
+  CLI::App* sub = app.add_subcommand(
+      "annotate", "Open the annotator window on SEQ (PTB, TUM or VOT-RGBD folder), or on "
+                  "the built-in demo sequence");
+  sub->add_option("sequence", options->sequence, "Sequence folder")->check(CLI::ExistingDirectory);
+  sub->add_option("--demo-dir", options->demo_dir,
+                  "Where the demo sequence is generated on first run")
+      ->capture_default_str();
+  sub->add_option("--quit-after-ms", options->quit_after_ms,
+                  "Close the window after this many milliseconds (scripted runs)");
+  sub->add_option("--screenshot", options->screenshot,
+                  "Save a PNG of the window once the sequence shows, then quit");
+  sub->callback([&action, options, &argc, argv] {
+    action = [options, &argc, argv] { return RunAnnotate(*options, argc, argv); };
+  });
+}
+
+}  // namespace rgbd::app

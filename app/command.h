@@ -1,0 +1,23 @@
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace rgbd::app {
+
+// What a chosen subcommand does once the command line is parsed; returns the
+// process exit code. Subcommands throw tracking::DataError (and other
+// std::exceptions) for bad input; main() turns them into one message.
+using Action = std::function<int()>;
+
+// Each Register* adds one subcommand to `app` and, when it is the one given
+// on the command line, stores its work in `action`.
+void RegisterSynthCommand(CLI::App& app, Action& action);
+void RegisterInfoCommand(CLI::App& app, Action& action);
+void RegisterEvalCommand(CLI::App& app, Action& action);
+void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);
+
+}  // namespace rgbd::app

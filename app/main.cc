@@ -1,0 +1,37 @@
+// rgbdtrack: one binary, git-style subcommands (DESIGN.md section 8).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "app/command.h"
+#include "tracking/data_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rgbdtrack: annotate, track and benchmark RGBD (colour + depth) video"};
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", "rgbdtrack 0.1.0");
+
+  rgbd::app::Action action;
+  rgbd::app::RegisterAnnotateCommand(app, action, argc, argv);
+  rgbd::app::RegisterSynthCommand(app, action);
+  rgbd::app::RegisterInfoCommand(app, action);
+  rgbd::app::RegisterEvalCommand(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (!action) {  // no subcommand: say what there is
+    std::cerr << app.help();
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const rgbd::tracking::DataError& e) {
+    std::cerr << "rgbdtrack: error: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "rgbdtrack: error: " << e.what() << "\n";
+  }
+  return 1;
+}

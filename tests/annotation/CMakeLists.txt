@@ -1,0 +1,1 @@
+rgbd_test(NAME annotation_annotation_track_test SOURCES annotation_track_test.cc LIBS rgbd_annotation)

@@ -1,0 +1,13 @@
+# Runs the real rgbdtrack binary, as users' scripts do.
+rgbd_test(NAME app_cli_test SOURCES cli_test.cc LIBS rgbd_tracking)
+target_compile_definitions(app_cli_test PRIVATE
+  RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+  RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_cli_test rgbdtrack)
+
+rgbd_test(NAME app_eval_command_test SOURCES eval_command_test.cc
+          LIBS rgbd_tracking nlohmann_json::nlohmann_json)
+target_compile_definitions(app_eval_command_test PRIVATE
+  RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+  RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_eval_command_test rgbdtrack)

@@ -1,0 +1,120 @@
+// The command-line contract of DESIGN.md section 8, on the real binary.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "tests/test_support.h"
+#include "tracking/ptb_format.h"
+#include "tracking/sequence.h"
+
+namespace rgbd {
+namespace {
+
+struct CommandRun {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandRun RunRgbdtrack(const std::string& args, const std::string& env = "") {
+  const std::string command = env + " " + RGBDTRACK_BINARY + " " + args + " 2>&1";
+  CommandRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+TEST(CliTest, HelpListsTheSubcommands) {
+  const CommandRun run = RunRgbdtrack("--help");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.output.find("annotate"), std::string::npos);
+  EXPECT_NE(run.output.find("synth"), std::string::npos);
+}
+
+TEST(CliTest, AnUnknownSubcommandFailsWithAMessage) {
+  const CommandRun run = RunRgbdtrack("frobnicate");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.output.find("frobnicate"), std::string::npos);
+}
+
+TEST(CliTest, SynthWritesAPtbSequenceThatReadsBack) {
+  test::TempDir dir;
+  const auto out = dir / "seq";
+  const CommandRun run = RunRgbdtrack("synth --out " + out.string() + " --seed 7 --frames 12");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto sequence = tracking::Sequence::Open(out);
+  EXPECT_EQ(sequence->Length(), 12);
+  EXPECT_EQ(sequence->Info().ground_truth.size(), 12u);
+  ASSERT_TRUE(sequence->Info().init_box.has_value());
+  const auto frame = sequence->Frame(5);
+  EXPECT_EQ(frame->color.cols, 640);
+  EXPECT_EQ(frame->color.rows, 480);
+  EXPECT_GT(cv::countNonZero(frame->depth), 640 * 480 / 2);
+  // The same seed gives the same frames.
+  const auto again = dir / "again";
+  ASSERT_EQ(RunRgbdtrack("synth --out " + again.string() + " --seed 7 --frames 12").status, 0);
+  const auto other = tracking::Sequence::Open(again);
+  EXPECT_EQ(cv::norm(other->Frame(5)->depth, frame->depth, cv::NORM_INF), 0.0);
+}
+
+TEST(CliTest, InfoDescribesASequenceAndCheckNamesTheBadFrame) {
+  test::TempDir dir;
+  const auto out = dir / "seq";
+  ASSERT_EQ(RunRgbdtrack("synth --out " + out.string() + " --seed 3 --frames 6").status, 0);
+  CommandRun run = RunRgbdtrack("info --check " + out.string());
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("frames:       6"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("checked 6 frames: 0 unreadable"), std::string::npos);
+  // Truncate one depth PNG: --check names it and fails; the other frames read.
+  const auto info = tracking::ReadSequenceInfo(out);
+  const auto depth = info.frames[4].depth;
+  const std::string bytes = test::ReadFile(depth);
+  test::WriteFile(depth, bytes.substr(0, bytes.size() / 2));
+  run = RunRgbdtrack("info --check " + out.string());
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.output.find(depth.filename().string()), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("checked 6 frames: 1 unreadable"), std::string::npos);
+}
+
+TEST(CliTest, SynthWithoutOutFailsWithOneClearMessage) {
+  const CommandRun run = RunRgbdtrack("synth");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.output.find("--out"), std::string::npos) << run.output;
+}
+
+TEST(CliTest, AnnotateWithoutADisplaySaysHowToRunHeadless) {
+  const CommandRun run = RunRgbdtrack("annotate", "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("no display"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("xvfb-run"), std::string::npos);
+}
+
+TEST(CliTest, AnnotateOnABadFolderFailsBeforeOpeningAWindow) {
+  const CommandRun run = RunRgbdtrack("annotate /nonexistent/sequence", "QT_QPA_PLATFORM=offscreen");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.output.find("/nonexistent/sequence"), std::string::npos) << run.output;
+}
+
+// .ci/run must call the README's test command exactly as written.
+TEST(CliTest, CiRunsTheReadmeTestCommand) {
+  const std::filesystem::path root = RGBD_SOURCE_DIR;
+  const std::string readme = test::ReadFile(root / "README.md");
+  const std::string ci = test::ReadFile(root / ".ci" / "run");
+  const std::regex test_command(R"(\n *(\./scripts/build\.sh && ctest[^\n]*)\n)");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(readme, match, test_command)) << "README has no test command";
+  EXPECT_NE(ci.find(match[1].str()), std::string::npos)
+      << ".ci/run does not run: " << match[1].str();
+}
+
+}  // namespace
+}  // namespace rgbd

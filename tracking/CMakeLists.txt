@@ -1,0 +1,37 @@
+# The Qt-free core: types, sequence I/O, synthetic scenes, (later) trackers
+# and evaluation.
+add_library(rgbd_tracking
+  box.cc
+  data_error.cc
+  depth_codec.cc
+  depth_colormap.cc
+  frame_cache.cc
+  frame_loader.cc
+  logging.cc
+  ptb_format.cc
+  sequence.cc
+  sequence_info.cc
+  text_io.cc
+  tum_format.cc
+  vot_format.cc
+  # Synthetic RGBD scenes with exact ground truth.
+  synth_scene.cc
+  synth_render.cc
+  synth_suite.cc
+  # Evaluation.
+  dataset.cc
+  evaluation.cc
+  eval_job.cc
+)
+target_link_libraries(rgbd_tracking
+  PUBLIC
+    opencv_core
+    opencv_imgproc
+    Eigen3::Eigen
+  PRIVATE
+    opencv_imgcodecs
+    nlohmann_json::nlohmann_json
+    spdlog::spdlog
+    Threads::Threads
+)
+target_include_directories(rgbd_tracking SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace rgbd::tracking {
+
+// Bad input data: a file that is missing, truncated or malformed. The message
+// always names the file, and the 1-based line for text files, so that a user
+// can find and fix the problem. Readers throw it; commands and the GUI catch it
+// and show what() to the user.
+class DataError : public std::runtime_error {
+ public:
+  // `line` is 0 when the problem is not tied to one line of a text file.
+  DataError(std::string file, int line, const std::string& message);
+  DataError(std::string file, const std::string& message)
+      : DataError(std::move(file), 0, message) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  // The message without the "file:line: " prefix.
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string message_;
+};
+
+}  // namespace rgbd::tracking

@@ -1,0 +1,29 @@
+# Qt 5 Widgets (+ Charts, + VTK adapters): windows, views, workers.
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+add_library(rgbd_ui
+  frame_view.cc
+  html_report.cc
+  image_convert.cc
+  job_runner.cc
+  log_panel.cc
+  main_window.cc
+  report_charts.cc
+  sequence_controller.cc
+  resources.cc
+  shortcuts_dialog.cc
+  ${RGBD_RESOURCES}
+)
+target_link_libraries(rgbd_ui
+  PUBLIC
+    rgbd_annotation
+    rgbd_tracking
+    Qt5::Widgets
+    Qt5::Charts
+    Qt5::Svg
+  PRIVATE
+    opencv_imgproc
+    ${VTK_LIBRARIES}
+)
+vtk_module_autoinit(TARGETS rgbd_ui MODULES ${VTK_LIBRARIES})

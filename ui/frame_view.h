@@ -1,0 +1,89 @@
+#pragma once
+
+#include <QColor>
+#include <QImage>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "tracking/box.h"
+#include "tracking/depth_colormap.h"
+#include "tracking/rgbd_frame.h"
+
+namespace rgbd::ui {
+
+// A box drawn over the frame: ground truth, a tracker's result, a proposal.
+struct BoxOverlay {
+  tracking::Box box;
+  QColor color = Qt::green;
+  QString label;
+  bool dashed = false;
+};
+
+// Shows one RGBD frame as colour, colour-mapped depth, a blend of both, or
+// both side by side; zooms with the wheel about the cursor, pans with the
+// middle or right button, and reports the pixel and depth under the cursor.
+class FrameView : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum class Mode { kColor, kDepth, kBlend, kSideBySide };
+
+  explicit FrameView(QWidget* parent = nullptr);
+
+  void SetFrame(std::shared_ptr<const tracking::RgbdFrame> frame);
+  // Shown instead of a frame, e.g. when a frame could not be read.
+  void SetMessage(const QString& message);
+  void SetOverlays(std::vector<BoxOverlay> overlays);
+  void SetMode(Mode mode);
+  Mode mode() const { return mode_; }
+  // Fixes the depth colour map range; by default it follows each frame.
+  void SetDepthRange(const tracking::DepthRange& range);
+  const tracking::DepthRange& depthRange() const { return depth_range_; }
+
+  // Zoom factor in screen pixels per image pixel.
+  double zoom() const { return zoom_; }
+  // Fits the frame into the widget (the default until the user zooms).
+  void ZoomToFit();
+  // Maps a widget position to image coordinates of the colour frame; in
+  // side-by-side mode both halves map onto the same image.
+  QPointF WidgetToImage(const QPointF& widget_pos) const;
+
+ signals:
+  // The image position under the cursor and the depth there in mm (0 when
+  // missing); `inside` is false when the cursor left the image.
+  void cursorMoved(QPointF image_pos, int depth_mm, bool inside);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  void RebuildImage();
+  QSize ContentSize() const;  // image size, doubled in width side by side
+  void DrawLegend(QPainter& painter) const;
+  void DrawOverlays(QPainter& painter, double x_offset) const;
+
+  std::shared_ptr<const tracking::RgbdFrame> frame_;
+  QString message_;
+  std::vector<BoxOverlay> overlays_;
+  Mode mode_ = Mode::kColor;
+  bool fixed_depth_range_ = false;
+  tracking::DepthRange depth_range_;
+  QImage image_;  // what is drawn, in content coordinates
+
+  double zoom_ = 1.0;
+  QPointF origin_;  // widget position of the content's top-left corner
+  bool fit_ = true;
+  bool panning_ = false;
+  QPointF pan_start_;
+};
+
+}  // namespace rgbd::ui

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+
+#include "tracking/eval_job.h"
+
+namespace rgbd::ui {
+
+struct HtmlReportOptions {
+  // Pixel size of the PNG and SVG plots.
+  int plot_width = 640;
+  int plot_height = 420;
+  // Centre-error plots are drawn for at most this many sequences (all of
+  // them are in the tables).
+  int max_sequence_plots = 100;
+
+  bool Check() const { return plot_width > 0 && plot_height > 0 && max_sequence_plots >= 0; }
+};
+
+// Writes DIR/index.html, one self-contained page (the plots are inline SVG)
+// with the category table, the success plots for all / occlusion /
+// no-occlusion sequences, the Type I/II/III charts, the long-term scores and
+// per-sequence tables with centre-error plots; and every plot again as
+// DIR/plots/<name>.png and .svg. Needs a QApplication (offscreen is enough).
+// Throws tracking::DataError naming a file that cannot be written.
+void WriteHtmlReport(const tracking::EvalReport& report,
+                     const std::filesystem::path& dir,
+                     const HtmlReportOptions& options = {});
+
+}  // namespace rgbd::ui

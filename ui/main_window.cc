@@ -1,0 +1,347 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <filesystem>
+
+#include "tracking/logging.h"
+#include "tracking/synth_suite.h"
+#include "ui/frame_view.h"
+#include "ui/job_runner.h"
+#include "ui/log_panel.h"
+#include "ui/sequence_controller.h"
+#include "ui/shortcuts_dialog.h"
+
+namespace rgbd::ui {
+namespace {
+
+constexpr int kMaxRecent = 10;
+const char* const kRecentKey = "recentSequences";
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      controller_(new SequenceController(this)),
+      jobs_(new JobRunner(this)),
+      view_(new FrameView(this)),
+      log_(new LogPanel(this)) {
+  setWindowTitle(tr("rgbdtrack annotator"));
+  setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
+  setAcceptDrops(true);
+  resize(1280, 860);
+
+  auto* central = new QWidget(this);
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(view_, 1);
+  setCentralWidget(central);
+  BuildNavigationBar();
+
+  auto* log_dock = new QDockWidget(tr("Log"), this);
+  log_dock->setObjectName("logDock");
+  log_dock->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, log_dock);
+  resizeDocks({log_dock}, {70}, Qt::Vertical);  // a few lines; the frame gets the room
+
+  cursor_label_ = new QLabel(this);
+  sequence_label_ = new QLabel(tr("no sequence"), this);
+  statusBar()->addWidget(sequence_label_, 1);
+  statusBar()->addPermanentWidget(cursor_label_);
+
+  BuildActions();
+  log_dock->toggleViewAction()->setShortcut(QKeySequence("Ctrl+L"));
+  findChild<QMenu*>("viewMenu")->addAction(log_dock->toggleViewAction());
+
+  connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);
+  connect(controller_, &SequenceController::frameChanged, this, &MainWindow::OnFrameChanged);
+  connect(view_, &FrameView::cursorMoved, this, &MainWindow::OnCursorMoved);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::BuildNavigationBar() {
+  auto* bar = new QWidget(this);
+  auto* layout = new QHBoxLayout(bar);
+  layout->setContentsMargins(8, 4, 8, 4);
+  auto* play = new QToolButton(bar);
+  play->setText(tr("Play"));
+  play->setCheckable(true);
+  play->setObjectName("playButton");
+  slider_ = new QSlider(Qt::Horizontal, bar);
+  slider_->setObjectName("frameSlider");
+  slider_->setEnabled(false);
+  frame_label_ = new QLabel(tr("frame – / –"), bar);
+  frame_label_->setMinimumWidth(140);
+  layout->addWidget(play);
+  layout->addWidget(slider_, 1);
+  layout->addWidget(frame_label_);
+  centralWidget()->layout()->addWidget(bar);
+
+  connect(slider_, &QSlider::valueChanged, controller_, &SequenceController::SetIndex);
+  connect(play, &QToolButton::toggled, controller_, &SequenceController::SetPlaying);
+  connect(controller_, &SequenceController::playingChanged, play, [play](bool playing) {
+    play->setChecked(playing);
+    play->setText(playing ? tr("Pause") : tr("Play"));
+  });
+}
+
+void MainWindow::BuildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open Sequence…"), this, &MainWindow::ShowOpenDialog);
+  open->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  RebuildRecentMenu();
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->setObjectName("viewMenu");
+  auto* modes = new QActionGroup(this);
+  const struct {
+    const char* text;
+    const char* key;
+    FrameView::Mode mode;
+  } kModes[] = {{"&Colour", "1", FrameView::Mode::kColor},
+                {"&Depth", "2", FrameView::Mode::kDepth},
+                {"&Blend", "3", FrameView::Mode::kBlend},
+                {"&Side by Side", "4", FrameView::Mode::kSideBySide}};
+  for (const auto& m : kModes) {
+    QAction* action = view->addAction(tr(m.text));
+    action->setShortcut(QKeySequence(m.key));
+    action->setCheckable(true);
+    action->setChecked(m.mode == view_->mode());
+    action->setActionGroup(modes);
+    const FrameView::Mode mode = m.mode;
+    connect(action, &QAction::triggered, view_, [this, mode] { view_->SetMode(mode); });
+  }
+  view->addSeparator();
+  QAction* fit = view->addAction(tr("Zoom to &Fit"), view_, &FrameView::ZoomToFit);
+  fit->setShortcut(QKeySequence("0"));
+
+  // CVAT's keys (DESIGN.md section 6).
+  QMenu* navigate = menuBar()->addMenu(tr("&Navigate"));
+  const struct {
+    const char* text;
+    const char* key;
+    int delta;
+  } kSteps[] = {{"&Next Frame", "F", 1},
+                {"&Previous Frame", "D", -1},
+                {"Forward 10 Frames", "Shift+F", 10},
+                {"Back 10 Frames", "Shift+D", -10}};
+  for (const auto& s : kSteps) {
+    QAction* action = navigate->addAction(tr(s.text));
+    action->setShortcut(QKeySequence(s.key));
+    action->setAutoRepeat(true);  // holding F or D plays through the sequence
+    const int delta = s.delta;
+    connect(action, &QAction::triggered, controller_, [this, delta] { controller_->Step(delta); });
+  }
+  QAction* first = navigate->addAction(tr("&First Frame"), controller_,
+                                       [this] { controller_->SetIndex(0); });
+  first->setShortcut(QKeySequence(Qt::Key_Home));
+  QAction* last = navigate->addAction(tr("&Last Frame"), controller_,
+                                      [this] { controller_->SetIndex(controller_->length() - 1); });
+  last->setShortcut(QKeySequence(Qt::Key_End));
+  QAction* play = navigate->addAction(tr("&Play / Pause"), controller_,
+                                      &SequenceController::TogglePlaying);
+  play->setShortcut(QKeySequence(Qt::Key_Space));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::ShowShortcuts);
+  keys->setShortcut(QKeySequence::HelpContents);
+  help->addAction(tr("&About rgbdtrack"), this, [this] {
+    QMessageBox::about(this, tr("About rgbdtrack"),
+                       tr("<b>rgbdtrack</b> 0.1.0<br>Annotate, track and benchmark RGBD "
+                          "video, after Song &amp; Xiao, <i>Tracking Revisited using RGBD "
+                          "Camera: Baseline and Benchmark</i>."));
+  });
+
+  // Shortcuts act on the whole window, whichever child has the focus.
+  for (QMenu* menu : {file, view, navigate, help}) addActions(menu->actions());
+}
+
+void MainWindow::ShowShortcuts() {
+  ShortcutsDialog dialog(menuBar()->actions(), this);
+  dialog.exec();
+}
+
+void MainWindow::ShowOpenDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(
+      this, tr("Open RGBD Sequence (PTB, TUM or VOT-RGBD folder)"), controller_->directory());
+  if (!dir.isEmpty()) OpenSequence(dir);
+}
+
+bool MainWindow::OpenSequence(const QString& dir) {
+  QString error;
+  if (!controller_->Open(dir, &error)) {
+    statusBar()->showMessage(tr("Could not open %1").arg(dir), 10000);
+    ShowError(tr("Could not open sequence"), error);
+    return false;
+  }
+  AddRecent(dir);
+  return true;
+}
+
+void MainWindow::OpenDemo(const QString& dir) {
+  if (QFileInfo::exists(dir + "/frames.json")) {
+    OpenSequence(dir);
+    return;
+  }
+  // First run: render the demo into a temporary folder and rename it, so that
+  // an interrupted run never leaves half a sequence behind. The folder keeps
+  // its final name inside, as PTB names the ground truth after it.
+  const std::filesystem::path target = dir.toStdString();
+  const std::filesystem::path partial = target.parent_path() / ".partial" / target.filename();
+  auto* dialog = new QProgressDialog(tr("Rendering the demo sequence (first run only)…"),
+                                     tr("Cancel"), 0, 1000, this);
+  dialog->setWindowModality(Qt::WindowModal);
+  dialog->setMinimumDuration(0);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(jobs_, &JobRunner::progressChanged, dialog,
+          [dialog](double f) { dialog->setValue(static_cast<int>(f * 1000)); });
+  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(jobs_, &JobRunner::finished, this,
+                        [this, dir, dialog, connection](bool ok, bool /*cancelled*/,
+                                                        const QString& error) {
+                          disconnect(*connection);
+                          dialog->close();
+                          if (ok) {
+                            OpenSequence(dir);
+                          } else if (!error.isEmpty()) {
+                            ShowError(tr("Demo sequence"), error);
+                          }
+                        });
+  jobs_->Start(tr("demo"), [target, partial](const tracking::ProgressCallback& progress) {
+    std::filesystem::remove_all(partial);
+    std::filesystem::create_directories(partial.parent_path());
+    if (!tracking::WriteSynthSequence(tracking::DemoSpec(), partial, progress)) return;
+    std::filesystem::rename(partial, target);
+    std::filesystem::remove(partial.parent_path());
+  });
+}
+
+void MainWindow::ShowError(const QString& title, const QString& message) {
+  // Window-modal but not blocking: the event loop (and any job) keeps running.
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setObjectName("errorBox");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+QStringList MainWindow::recentSequences() const {
+  return QSettings().value(kRecentKey).toStringList();
+}
+
+void MainWindow::AddRecent(const QString& dir) {
+  QStringList recent = recentSequences();
+  const QString canonical = QFileInfo(dir).absoluteFilePath();
+  recent.removeAll(canonical);
+  recent.prepend(canonical);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  QSettings().setValue(kRecentKey, recent);
+  RebuildRecentMenu();
+}
+
+void MainWindow::RebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = recentSequences();
+  for (const QString& dir : recent) {
+    recent_menu_->addAction(dir, this, [this, dir] { OpenSequence(dir); });
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::OnOpened() {
+  const tracking::SequenceInfo& info = controller_->sequence()->Info();
+  setWindowTitle(tr("%1 – rgbdtrack annotator").arg(QString::fromStdString(info.name)));
+  sequence_label_->setText(tr("%1 · %2 · %3 frames · %4×%5")
+                               .arg(QString::fromStdString(info.name),
+                                    tracking::ToString(info.format))
+                               .arg(info.Length())
+                               .arg(info.camera.width)
+                               .arg(info.camera.height));
+  const QSignalBlocker block(slider_);
+  slider_->setEnabled(true);
+  slider_->setRange(0, info.Length() - 1);
+  slider_->setValue(0);
+  view_->ZoomToFit();
+}
+
+void MainWindow::OnFrameChanged(int index) {
+  {
+    const QSignalBlocker block(slider_);
+    slider_->setValue(index);
+  }
+  frame_label_->setText(tr("frame %1 / %2").arg(index + 1).arg(controller_->length()));
+  const auto frame = controller_->frame();
+  if (!frame) {
+    view_->SetMessage(tr("Frame %1 could not be read.").arg(index + 1));
+    return;
+  }
+  view_->SetFrame(frame);
+  std::vector<BoxOverlay> overlays;
+  const auto& truth = controller_->sequence()->Info().ground_truth;
+  if (index < static_cast<int>(truth.size()) && truth[index]) {
+    overlays.push_back({*truth[index], QColor(80, 230, 80), tr("ground truth"), false});
+  }
+  view_->SetOverlays(std::move(overlays));
+}
+
+void MainWindow::OnCursorMoved(QPointF image_pos, int depth_mm, bool inside) {
+  if (!inside) {
+    cursor_label_->clear();
+    return;
+  }
+  cursor_label_->setText(tr("x %1  y %2  depth %3")
+                             .arg(image_pos.x(), 0, 'f', 1)
+                             .arg(image_pos.y(), 0, 'f', 1)
+                             .arg(depth_mm > 0 ? tr("%1 mm").arg(depth_mm) : tr("missing")));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    QFileInfo info(url.toLocalFile());
+    if (info.isDir()) {
+      OpenSequence(info.absoluteFilePath());
+      event->acceptProposedAction();
+      return;
+    }
+    if (info.isFile()) {  // a file inside a sequence folder opens that folder
+      OpenSequence(info.absolutePath());
+      event->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  jobs_->Cancel();
+  controller_->SetPlaying(false);
+  event->accept();
+}
+
+}  // namespace rgbd::ui

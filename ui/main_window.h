@@ -1,0 +1,64 @@
+#pragma once
+
+#include <QLabel>
+#include <QMainWindow>
+#include <QSlider>
+#include <QStringList>
+
+namespace rgbd::ui {
+
+class FrameView;
+class JobRunner;
+class LogPanel;
+class SequenceController;
+
+// The annotator's main window: builds the menus and wires actions to the
+// controllers and views; it holds no data of its own.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a sequence folder; shows the reader's message and keeps the current
+  // sequence when it fails.
+  bool OpenSequence(const QString& dir);
+  // Opens the demo sequence in `dir`, generating it first (off the GUI thread,
+  // with progress) when it does not exist yet.
+  void OpenDemo(const QString& dir);
+
+  SequenceController* controller() const { return controller_; }
+  FrameView* frameView() const { return view_; }
+  JobRunner* jobs() const { return jobs_; }
+  QStringList recentSequences() const;
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void BuildActions();
+  void BuildNavigationBar();
+  void ShowOpenDialog();
+  void RebuildRecentMenu();
+  void AddRecent(const QString& dir);
+  void OnOpened();
+  void OnFrameChanged(int index);
+  void OnCursorMoved(QPointF image_pos, int depth_mm, bool inside);
+  void ShowShortcuts();
+  void ShowError(const QString& title, const QString& message);
+
+  SequenceController* controller_;
+  JobRunner* jobs_;
+  FrameView* view_;
+  LogPanel* log_;
+  QSlider* slider_ = nullptr;
+  QLabel* frame_label_ = nullptr;
+  QLabel* cursor_label_ = nullptr;
+  QLabel* sequence_label_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+};
+
+}  // namespace rgbd::ui
