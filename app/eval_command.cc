@@ -14,6 +14,12 @@
 #include "tracking/eval_job.h"
 #include "tracking/text_io.h"
 
+#ifdef RGBD_WITH_GUI
+#include <QApplication>
+
+#include "ui/html_report.h"
+#endif
+
 namespace rgbd::app {
 namespace {
 
@@ -24,6 +30,7 @@ struct EvalOptions {
   bool frames = false;
   std::string csv;
   std::string sequences_csv;
+  std::string report;
   double threshold = 0.5;
   std::string comparison = "at-least";
   std::vector<std::string> trackers;
@@ -66,6 +73,24 @@ void Validate(const EvalOptions& options) {
   }
 }
 
+// The HTML report with its plots, drawn by Qt Charts offscreen: no display
+// is needed.
+void WriteReport(const tracking::EvalReport& report, const std::filesystem::path& dir) {
+#ifdef RGBD_WITH_GUI
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  int argc = 1;
+  char name[] = "rgbdtrack";
+  char* argv[] = {name, nullptr};
+  QApplication application(argc, argv);
+  ui::WriteHtmlReport(report, dir);
+  std::cout << "wrote the report " << (dir / "index.html").string() << "\n";
+#else
+  (void)report;
+  throw std::runtime_error("--report " + dir.string() +
+                           ": this build has no Qt (built with RGBD_BUILD_GUI=OFF)");
+#endif
+}
+
 int RunEval(const EvalOptions& options) {
   tracking::EvalReport report;
   if (!options.merge.empty()) {
@@ -101,6 +126,7 @@ int RunEval(const EvalOptions& options) {
   if (!options.sequences_csv.empty()) {
     tracking::WriteFileAtomically(options.sequences_csv, tracking::SequencesCsv(report));
   }
+  if (!options.report.empty()) WriteReport(report, options.report);
   std::cout << tracking::FormatCategoryTable(report);
   for (const std::string* file :
        {&options.out_shard, &options.json, &options.csv, &options.sequences_csv}) {
@@ -129,6 +155,10 @@ void RegisterEvalCommand(CLI::App& app, Action& action) {
       "Include the per-frame overlaps, centre errors and confidences in --json");
   sub->add_option(
       "--csv", options->csv, "Write the category table as CSV (one row a tracker)");
+  sub->add_option("--report",
+                  options->report,
+                  "Write an HTML report with success plots, error-type charts and "
+                  "centre-error plots (PNG and SVG too) to this folder");
   sub->add_option("--sequences-csv",
                   options->sequences_csv,
                   "Write one CSV row per tracker and sequence");

@@ -157,7 +157,9 @@ void WriteHtmlReport(const tracking::EvalReport& report,
     for (char& c : name) c = c == ' ' ? '_' : c;
     html << plots.Write(*chart, name) << "\n";
   }
-  html << "</div>\n<h2>Error types</h2>\n<div class=plots>\n";
+  html << "</div>\n<h2>Error types</h2>\n<p>Type I: the tracker's box is far from the "
+          "visible target (r<sub>i</sub> below the threshold); Type II: a box while the target "
+          "is invisible; Type III: no box while the target is visible.</p>\n<div class=plots>\n";
   for (ReportSubset subset :
        {ReportSubset::kNoOcclusion, ReportSubset::kOcclusion, ReportSubset::kAll}) {
     auto chart = MakeTypeErrorChart(report, subset);

@@ -85,6 +85,8 @@ std::unique_ptr<QChart> MakeSuccessPlot(const tracking::EvalReport& report, Repo
   auto chart = NewChart(QString("Success rate, %1 sequences").arg(ToString(subset)));
   auto* x = NewAxis("overlap threshold r_t", 0.0, 1.0, 11);
   auto* y = NewAxis("success rate", 0.0, 1.0, 11);
+  x->setLabelFormat("%.1f");
+  y->setLabelFormat("%.1f");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   for (size_t t = 0; t < report.trackers.size(); ++t) {
@@ -113,9 +115,11 @@ std::unique_ptr<QChart> MakeTypeErrorChart(const tracking::EvalReport& report,
   auto chart = NewChart(QString("Error types at r_t = %1, %2 sequences")
                             .arg(report.options.threshold)
                             .arg(ToString(subset)));
-  auto* type1 = new QBarSet("Type I (box far from the target)");
-  auto* type2 = new QBarSet("Type II (box, target invisible)");
-  auto* type3 = new QBarSet("Type III (no box, target visible)");
+  // Type I: a box far from the visible target; II: a box while the target is
+  // invisible; III: no box while it is visible.
+  auto* type1 = new QBarSet("Type I");
+  auto* type2 = new QBarSet("Type II");
+  auto* type3 = new QBarSet("Type III");
   type1->setColor(QColor(0, 114, 178));
   type2->setColor(QColor(230, 159, 0));
   type3->setColor(QColor(213, 94, 0));
@@ -138,6 +142,7 @@ std::unique_ptr<QChart> MakeTypeErrorChart(const tracking::EvalReport& report,
   auto* x = new QBarCategoryAxis;
   x->append(names);
   auto* y = NewAxis("error rate", 0.0, std::min(1.0, std::ceil(highest * 10.0 + 0.5) / 10.0), 6);
+  y->setLabelFormat("%.2f");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   series->attachAxis(x);

@@ -7,3 +7,5 @@ rgbd_test(NAME ui_job_runner_test SOURCES job_runner_test.cc LIBS ${UI_TEST_LIBS
 rgbd_test(NAME ui_log_panel_test SOURCES log_panel_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_sequence_controller_test SOURCES sequence_controller_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_main_window_test SOURCES main_window_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
+rgbd_test(NAME ui_report_charts_test SOURCES report_charts_test.cc LIBS ${UI_TEST_LIBS} Qt5::Charts MAIN rgbd_ui_test_main LABELS gui)
+rgbd_test(NAME ui_html_report_test SOURCES html_report_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
