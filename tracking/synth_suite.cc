@@ -248,7 +248,7 @@ std::vector<SynthSpec> BuiltInSuite() {
 
 SynthSpec DemoSpec() {
   SynthSpec s = Base("synth_demo", 7, 150, kHuman, kLarge, kSlow);
-  s.path = {P(-1.8, 3.4), P(1.2, 3.4), P(1.6, 2.8), P(1.2, 2.3)};
+  s.path = {P(-1.3, 3.4), P(1.2, 3.4), P(1.6, 2.8), P(1.2, 2.3)};  // fully in view at frame 0
   s.target_speed = 0.9;
   s.textured_target = true;
   s.occlusion = SynthOcclusion::kFull;
