@@ -1,5 +1,6 @@
 // Dataset folders, manifests (JSON and CSV), ground truth without frames,
 // target speed, and results files with confidences.
+#include "tests/warning_capture.h"
 #include "tracking/dataset.h"
 
 #include <filesystem>
@@ -20,25 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class WarningCapture {
- public:
-  WarningCapture()
-      : id_(AddLogSink([this](LogLevel level, const std::string& message) {
-          if (level != LogLevel::kWarning) return;
-          std::lock_guard<std::mutex> lock(mutex_);
-          warnings_.push_back(message);
-        })) {}
-  ~WarningCapture() { RemoveLogSink(id_); }
-  std::vector<std::string> Warnings() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return warnings_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> warnings_;
-  int id_;
-};
+using test::WarningCapture;
 
 // Runs `f`, expecting a DataError whose file ends with `file` (and whose
 // line is `line` when given).

@@ -1,6 +1,7 @@
 // The evaluation job on the real PTB ground truths (bear_front: 281 frames,
 // 46 without a box; new_ex_occ4: 51 frames, 3 without a box) against results
 // derived from them with known answers; threads, shards, merge and reports.
+#include "tests/warning_capture.h"
 #include "tracking/eval_job.h"
 
 #include <algorithm>
@@ -32,25 +33,7 @@ constexpr int kOccAbsent = 3;
 constexpr int kFrames = kBearFrames + kOccFrames;  // 332
 constexpr int kAbsent = kBearAbsent + kOccAbsent;  // 49
 
-class WarningCapture {
- public:
-  WarningCapture()
-      : id_(AddLogSink([this](LogLevel level, const std::string& message) {
-          if (level != LogLevel::kWarning) return;
-          std::lock_guard<std::mutex> lock(mutex_);
-          warnings_.push_back(message);
-        })) {}
-  ~WarningCapture() { RemoveLogSink(id_); }
-  std::vector<std::string> Warnings() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return warnings_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> warnings_;
-  int id_;
-};
+using test::WarningCapture;
 
 std::vector<TrackResult> Shifted(const std::vector<MaybeBox>& truth,
                                  double fraction_of_width) {

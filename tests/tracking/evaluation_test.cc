@@ -1,5 +1,6 @@
 // The metrics of the PTB protocol (paper section 4.3, DESIGN.md section 4),
 // each rule on hand-computed numbers, and the paper's own Table 1.
+#include "tests/warning_capture.h"
 #include "tracking/evaluation.h"
 
 #include <cmath>
@@ -17,26 +18,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Collects the warnings logged while it lives.
-class WarningCapture {
- public:
-  WarningCapture()
-      : id_(AddLogSink([this](LogLevel level, const std::string& message) {
-          if (level != LogLevel::kWarning) return;
-          std::lock_guard<std::mutex> lock(mutex_);
-          warnings_.push_back(message);
-        })) {}
-  ~WarningCapture() { RemoveLogSink(id_); }
-  std::vector<std::string> Warnings() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return warnings_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::string> warnings_;
-  int id_;
-};
+using test::WarningCapture;
 
 TrackResult Result(const MaybeBox& box, double confidence = 1.0) {
   return {box, confidence};

@@ -14,22 +14,14 @@
 
 #include "tests/test_support.h"
 #include "tracking/dataset.h"
+#include "tracking/evaluation.h"
 #include "tracking/ptb_format.h"
 
 namespace rgbd::tracking {
 namespace {
 
-const std::vector<std::string> kCategoryWords = {"human",
-                                                 "animal",
-                                                 "rigid",
-                                                 "large",
-                                                 "small",
-                                                 "slow",
-                                                 "fast",
-                                                 "occlusion",
-                                                 "no_occlusion",
-                                                 "passive",
-                                                 "active"};
+// The paper's Table 1 columns.
+const std::vector<std::string>& kCategoryWords = TableCategories();
 
 bool Has(const std::vector<std::string>& v, const std::string& word) {
   return std::find(v.begin(), v.end(), word) != v.end();

@@ -1,3 +1,4 @@
+#include "tests/warning_capture.h"
 #include "tracking/vot_format.h"
 
 #include <cstdio>
@@ -50,19 +51,7 @@ void WriteFrames(const std::filesystem::path& dir,
   }
 }
 
-class LogCapture {
- public:
-  LogCapture() {
-    id_ = AddLogSink([this](LogLevel level, const std::string& message) {
-      if (level == LogLevel::kWarning) warnings.push_back(message);
-    });
-  }
-  ~LogCapture() { RemoveLogSink(id_); }
-  std::vector<std::string> warnings;
-
- private:
-  int id_ = 0;
-};
+using test::WarningCapture;
 
 TEST(VotFormatTest, ReadsASequenceWithChannelPatterns) {
   TempDir dir;
@@ -143,13 +132,13 @@ TEST(VotFormatTest, LengthStopsAtTheFirstMissingFrameAndLongerFilesAreCut) {
   for (int i = 0; i < 8; ++i) gt += "1,2,3,4\n";
   WriteFile(dir / "groundtruth.txt", gt);
   WriteFile(dir / "out-of-frame.tag", "0\n0\n0\n0\n0\n0\n1\n1\n");
-  LogCapture log;
+  WarningCapture log;
   const SequenceInfo info = ReadVotSequence(dir.path());
   EXPECT_EQ(info.Length(), 4);
   EXPECT_EQ(info.ground_truth.size(), 4u);
   EXPECT_EQ(info.tags.at("out-of-frame").size(), 4u);
-  ASSERT_EQ(log.warnings.size(), 2u);
-  for (const std::string& warning : log.warnings) {
+  ASSERT_EQ(log.Warnings().size(), 2u);
+  for (const std::string& warning : log.Warnings()) {
     EXPECT_TRUE(Contains(warning, "depth/00000005.png is missing")) << warning;
   }
 }

@@ -1,0 +1,102 @@
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace rgbd::tracking {
+
+// Dimensions of one HOG cell: VLFeat's UoCTTI variant with 9 orientations
+// (18 directed + 9 undirected orientation bins + 4 texture energies).
+inline constexpr int kHogCellDims = 31;
+// Index ranges inside a cell of kHogCellDims values. Bin k of the directed
+// block is a gradient at angle k * 20 degrees (clockwise, y down, 0 =
+// pointing right); undirected bin k covers angles k * 20 and k * 20 + 180.
+inline constexpr int kHogFirstDirectedBin = 0;
+inline constexpr int kHogFirstUndirectedBin = 18;
+inline constexpr int kHogFirstTextureBin = 27;
+
+struct HogOptions {
+  // Cell size in pixels of the (resized) image.
+  int cell_size = 8;
+  // RGBD features (colour HOG followed by depth HOG, 62 values a cell) or
+  // colour HOG alone (31 values a cell).
+  bool use_depth = true;
+  // Depth (mm) that maps to grey 1.0 for the depth HOG, colour being in
+  // [0, 1]. Only the ratio to VLFeat's normalisation epsilon matters (HOG is
+  // block-normalised): 4 m keeps a Kinect's millimetre noise and depth
+  // quantisation steps below the epsilon while a 10 cm depth edge is well
+  // above it.
+  double depth_scale_mm = 4000.0;
+  // Median filter (odd size, 0 or 1 = none) applied to depth before its HOG,
+  // against speckle noise at the depth edges.
+  int depth_median_size = 5;
+  // Cells of context computed around a region and dropped afterwards, so
+  // that a region's cells equal the same cells of a whole-image computation
+  // (the gradient, the bilinear cell assignment and the block normalisation
+  // reach 1.5 cells out).
+  int padding_cells = 2;
+
+  // Values per cell.
+  int Dims() const { return use_depth ? 2 * kHogCellDims : kHogCellDims; }
+  bool Check() const;
+};
+
+// A HOG feature map in height x width x dims order (row-major cells, a
+// cell's values contiguous): a template row of tw cells is then tw * dims
+// contiguous floats in both the template and the map, which makes the
+// sliding-window correlation a sequence of long dot products.
+struct HogFeatures {
+  int cells_x = 0;
+  int cells_y = 0;
+  int dims = 0;
+  std::vector<float> data;  // cells_y * cells_x * dims
+  // Image position of cell (0, 0)'s top-left corner and the size of a cell
+  // in image pixels (cell_size * downscale): cell (cx, cy) covers
+  // [origin + c * pixels_per_cell, origin + (c + 1) * pixels_per_cell).
+  cv::Point2d origin;
+  double pixels_per_cell = 0.0;
+
+  bool Empty() const { return data.empty(); }
+  const float* Cell(int cy, int cx) const {
+    return data.data() + (static_cast<size_t>(cy) * cells_x + cx) * dims;
+  }
+  float At(int cy, int cx, int d) const { return Cell(cy, cx)[d]; }
+  // The sub-map of cells [cx, cx + w) x [cy, cy + h), which must lie inside.
+  HogFeatures Crop(int cx, int cy, int w, int h) const;
+};
+
+// HOG of `region` of the frame at its own resolution: region.width /
+// cell_size by region.height / cell_size cells (rounded down). `color` is
+// CV_8UC3 BGR; `depth` is CV_16UC1 millimetres (0 = missing), required when
+// options.use_depth. Parts of the region outside the image replicate the
+// border. Throws std::invalid_argument on bad options, images or an empty
+// region.
+HogFeatures ComputeHog(const cv::Mat& color,
+                       const cv::Mat& depth,
+                       const cv::Rect& region,
+                       const HogOptions& options);
+
+// HOG of `region` resized by 1 / downscale (downscale > 1 shrinks it): the
+// cells are cell_size * downscale image pixels wide; the map covers
+// floor(region.width / (cell_size * downscale)) cells from region's corner.
+HogFeatures ComputeHogScaled(const cv::Mat& color,
+                             const cv::Mat& depth,
+                             const cv::Rect2d& region,
+                             double downscale,
+                             const HogOptions& options);
+
+// ComputeHogScaled of the same region at each downscale (a HOG pyramid).
+std::vector<HogFeatures> ComputeHogPyramid(const cv::Mat& color,
+                                           const cv::Mat& depth,
+                                           const cv::Rect2d& region,
+                                           const std::vector<double>& downscales,
+                                           const HogOptions& options);
+
+// Depth prepared as the grey image of the depth HOG: missing pixels (0)
+// take the depth of the nearest valid pixel (so holes add no gradient of
+// their own), then the median filter, then depth / depth_scale_mm as
+// CV_32FC1. All missing: zeros.
+cv::Mat DepthToHogGrey(const cv::Mat& depth, const HogOptions& options);
+
+}  // namespace rgbd::tracking

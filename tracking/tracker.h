@@ -1,0 +1,41 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tracking/box.h"
+#include "tracking/ptb_format.h"
+#include "tracking/rgbd_frame.h"
+
+namespace rgbd::tracking {
+
+// One interface for every tracker: the paper's baseline in its four variants
+// and OpenCV's trackers; the annotator's proposals come through it too.
+// A lost or occluded target is a normal result (a TrackResult without a
+// box), not an error.
+class Tracker {
+ public:
+  virtual ~Tracker() = default;
+
+  // The name it was created with, in lower case ("rgbdocc", "kcf", ...).
+  virtual std::string Name() const = 0;
+
+  // Starts tracking the target in `box` of `frame`; may be called again to
+  // re-initialise (the annotator does after a correction). Throws
+  // std::invalid_argument when the box is invalid or outside the frame.
+  virtual void Init(const RgbdFrame& frame, const Box& box) = 0;
+
+  // The target in the next frame: a box with a confidence in [0, 1], or no
+  // box when the tracker says the target is not visible.
+  virtual TrackResult Update(const RgbdFrame& frame) = 0;
+};
+
+// Every name CreateTracker accepts, in a stable order.
+std::vector<std::string> TrackerNames();
+
+// A tracker with default options by name (case-insensitive). Throws
+// std::invalid_argument naming the known trackers for an unknown name.
+std::unique_ptr<Tracker> CreateTracker(const std::string& name);
+
+}  // namespace rgbd::tracking
