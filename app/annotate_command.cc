@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include <QApplication>
 #include <QTimer>
 
+#include "ui/frame_view.h"
 #include "ui/main_window.h"
 #include "ui/resources.h"
 #include "ui/sequence_controller.h"
@@ -25,6 +27,8 @@ struct AnnotateOptions {
   std::string demo_dir;  // where the demo is generated on first run
   int quit_after_ms = 0;  // for scripted runs and screenshots
   std::string screenshot;  // save the window here once the sequence shows, then quit
+  int frame = 1;            // 1-based frame to show first
+  std::string view = "color";
 };
 
 std::filesystem::path DefaultDemoDir() {
@@ -69,6 +73,20 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
   } else {
     window.OpenSequence(QString::fromStdString(options.sequence));
   }
+  const auto show_first = [&window, &options] {
+    window.controller()->SetIndex(options.frame - 1);
+    const std::map<std::string, ui::FrameView::Mode> modes = {
+        {"color", ui::FrameView::Mode::kColor},
+        {"depth", ui::FrameView::Mode::kDepth},
+        {"blend", ui::FrameView::Mode::kBlend},
+        {"side", ui::FrameView::Mode::kSideBySide}};
+    window.frameView()->SetMode(modes.at(options.view));
+  };
+  if (window.controller()->IsOpen()) {
+    show_first();
+  } else {
+    QObject::connect(window.controller(), &ui::SequenceController::opened, &window, show_first);
+  }
   if (!options.screenshot.empty()) {
     const QString file = QString::fromStdString(options.screenshot);
     const auto grab = [&window, file] {
@@ -110,6 +128,11 @@ void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** ar
       ->capture_default_str();
   sub->add_option("--quit-after-ms", options->quit_after_ms,
                   "Close the window after this many milliseconds (scripted runs)");
+  sub->add_option("--frame", options->frame, "Frame to show first (1-based)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--view", options->view, "View: color, depth, blend or side (by side)")
+      ->check(CLI::IsMember({"color", "depth", "blend", "side"}))
+      ->capture_default_str();
   sub->add_option("--screenshot", options->screenshot,
                   "Save a PNG of the window once the sequence shows, then quit");
   sub->callback([&action, options, &argc, argv] {
