@@ -11,3 +11,4 @@ target_compile_definitions(app_eval_command_test PRIVATE
   RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_eval_command_test rgbdtrack)
+rgbd_test(NAME app_progress_bar_test SOURCES progress_bar_test.cc ${PROJECT_SOURCE_DIR}/app/progress_bar.cc LIBS rgbd_tracking)

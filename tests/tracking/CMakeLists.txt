@@ -8,6 +8,7 @@ foreach(name
     depth_colormap
     frame_cache
     frame_loader
+    logging
     ptb_format
     sequence
     sequence_info
