@@ -25,7 +25,10 @@ if(RGBD_WERROR)
   add_compile_options(-Werror)
 endif()
 if(RGBD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC warns that std::regex and std::function "may be used uninitialized"
+  # under the sanitizers' instrumentation (false positives, not our code).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -43,6 +43,7 @@ std::filesystem::path DefaultDemoDir() {
   return cache / "rgbdtrack" / "demo";
 }
 
+#ifdef RGBD_WITH_GUI
 bool HaveDisplay() {
   for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
     const char* value = std::getenv(name);
@@ -50,6 +51,7 @@ bool HaveDisplay() {
   }
   return false;
 }
+#endif
 
 int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
 #ifdef RGBD_WITH_GUI

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "tests/test_support.h"
@@ -92,10 +91,15 @@ TEST(CliTest, SynthWithoutOutFailsWithOneClearMessage) {
 }
 
 TEST(CliTest, AnnotateWithoutADisplaySaysHowToRunHeadless) {
-  const CommandRun run = RunRgbdtrack("annotate", "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM");
+  const CommandRun run =
+      RunRgbdtrack("annotate", "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM");
   EXPECT_EQ(run.status, 2);
+#ifdef RGBD_WITH_GUI
   EXPECT_NE(run.output.find("no display"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("xvfb-run"), std::string::npos);
+#else
+  EXPECT_NE(run.output.find("no GUI"), std::string::npos) << run.output;
+#endif
 }
 
 TEST(CliTest, AnnotateOnABadFolderFailsBeforeOpeningAWindow) {
@@ -109,11 +113,12 @@ TEST(CliTest, CiRunsTheReadmeTestCommand) {
   const std::filesystem::path root = RGBD_SOURCE_DIR;
   const std::string readme = test::ReadFile(root / "README.md");
   const std::string ci = test::ReadFile(root / ".ci" / "run");
-  const std::regex test_command(R"(\n *(\./scripts/build\.sh && ctest[^\n]*)\n)");
-  std::smatch match;
-  ASSERT_TRUE(std::regex_search(readme, match, test_command)) << "README has no test command";
-  EXPECT_NE(ci.find(match[1].str()), std::string::npos)
-      << ".ci/run does not run: " << match[1].str();
+  // The README's test command is the line that builds and runs ctest.
+  const auto at = readme.find("./scripts/build.sh && ctest");
+  ASSERT_NE(at, std::string::npos) << "README has no test command";
+  const std::string command = readme.substr(at, readme.find('\n', at) - at);
+  EXPECT_NE(ci.find("\n" + command + "\n"), std::string::npos)
+      << ".ci/run does not run: " << command;
 }
 
 }  // namespace
