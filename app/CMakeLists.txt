@@ -5,6 +5,7 @@ add_executable(rgbdtrack
   annotate_command.cc
   info_command.cc
   eval_command.cc
+  track_command.cc
 )
 target_link_libraries(rgbdtrack PRIVATE rgbd_tracking CLI11::CLI11)
 if(RGBD_BUILD_GUI)

@@ -18,6 +18,7 @@ using Action = std::function<int()>;
 void RegisterSynthCommand(CLI::App& app, Action& action);
 void RegisterInfoCommand(CLI::App& app, Action& action);
 void RegisterEvalCommand(CLI::App& app, Action& action);
+void RegisterTrackCommand(CLI::App& app, Action& action);
 void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);
 
 }  // namespace rgbd::app

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   rgbd::app::RegisterSynthCommand(app, action);
   rgbd::app::RegisterInfoCommand(app, action);
   rgbd::app::RegisterEvalCommand(app, action);
+  rgbd::app::RegisterTrackCommand(app, action);
 
   try {
     app.parse(argc, argv);

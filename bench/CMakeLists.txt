@@ -2,3 +2,6 @@
 # same process, never absolute times asserted in a test.
 add_executable(sequence_io_bench sequence_io_bench.cc)
 target_link_libraries(sequence_io_bench PRIVATE rgbd_tracking benchmark::benchmark)
+
+add_executable(tracker_bench tracker_bench.cc)
+target_link_libraries(tracker_bench PRIVATE rgbd_tracking benchmark::benchmark)

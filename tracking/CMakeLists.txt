@@ -1,5 +1,5 @@
-# The Qt-free core: types, sequence I/O, synthetic scenes, (later) trackers
-# and evaluation.
+# The Qt-free core: types, sequence I/O, synthetic scenes, evaluation and
+# trackers.
 add_library(rgbd_tracking
   box.cc
   data_error.cc
@@ -22,6 +22,12 @@ add_library(rgbd_tracking
   dataset.cc
   evaluation.cc
   eval_job.cc
+  # Trackers.
+  tracker.cc
+  opencv_trackers.cc
+  track_job.cc
+  hog_features.cc
+  svm_detector.cc
 )
 target_link_libraries(rgbd_tracking
   PUBLIC
@@ -30,8 +36,12 @@ target_link_libraries(rgbd_tracking
     Eigen3::Eigen
   PRIVATE
     opencv_imgcodecs
+    opencv_tracking
+    opencv_video
     nlohmann_json::nlohmann_json
     spdlog::spdlog
     Threads::Threads
+    rgbd::vlfeat
+    rgbd::liblinear
 )
 target_include_directories(rgbd_tracking SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

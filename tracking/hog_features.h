@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -23,11 +24,15 @@ struct HogOptions {
   // colour HOG alone (31 values a cell).
   bool use_depth = true;
   // Depth (mm) that maps to grey 1.0 for the depth HOG, colour being in
-  // [0, 1]. Only the ratio to VLFeat's normalisation epsilon matters (HOG is
-  // block-normalised): 4 m keeps a Kinect's millimetre noise and depth
-  // quantisation steps below the epsilon while a 10 cm depth edge is well
-  // above it.
-  double depth_scale_mm = 4000.0;
+  // [0, 1]. HOG is block-normalised, so only the ratio of the gradients to
+  // VLFeat's normalisation epsilon matters: weaker gradients are damped.
+  double depth_scale_mm = 10000.0;
+  // Depth gradients smaller than this many Kinect noise sigmas
+  // (sigma(d) = 2.3 + 0.00055 d + 2.35e-6 d^2 mm) count as flat: their
+  // magnitude is reduced by that much. Without it HOG's block normalisation
+  // blows a flat surface's sensor noise and depth quantisation up to the
+  // energy of a real edge. 0 = plain HOG of the grey depth image.
+  double depth_noise_sigmas = 1.0;
   // Median filter (odd size, 0 or 1 = none) applied to depth before its HOG,
   // against speckle noise at the depth edges.
   int depth_median_size = 5;
@@ -93,10 +98,13 @@ std::vector<HogFeatures> ComputeHogPyramid(const cv::Mat& color,
                                            const std::vector<double>& downscales,
                                            const HogOptions& options);
 
-// Depth prepared as the grey image of the depth HOG: missing pixels (0)
-// take the depth of the nearest valid pixel (so holes add no gradient of
-// their own), then the median filter, then depth / depth_scale_mm as
-// CV_32FC1. All missing: zeros.
-cv::Mat DepthToHogGrey(const cv::Mat& depth, const HogOptions& options);
+// Depth prepared for the depth HOG, CV_32FC1 in millimetres: missing
+// pixels (0) take the depth of the nearest valid pixel (so holes add no
+// gradient of their own), then the median filter. All missing: zeros.
+cv::Mat FillDepthForHog(const cv::Mat& depth, const HogOptions& options);
+
+// The Kinect's axial depth noise (mm) at depth d (mm), used by the HOG
+// dead zone.
+double KinectDepthSigmaMm(double depth_mm);
 
 }  // namespace rgbd::tracking

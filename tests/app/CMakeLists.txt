@@ -4,6 +4,9 @@ target_compile_definitions(app_cli_test PRIVATE
   RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_cli_test rgbdtrack)
+if(RGBD_BUILD_GUI)
+  target_compile_definitions(app_cli_test PRIVATE RGBD_WITH_GUI=1)
+endif()
 
 rgbd_test(NAME app_eval_command_test SOURCES eval_command_test.cc
           LIBS rgbd_tracking nlohmann_json::nlohmann_json)
@@ -11,4 +14,10 @@ target_compile_definitions(app_eval_command_test PRIVATE
   RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_eval_command_test rgbdtrack)
+
+rgbd_test(NAME app_track_command_test SOURCES track_command_test.cc LIBS rgbd_tracking)
+target_compile_definitions(app_track_command_test PRIVATE
+  RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+  RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_track_command_test rgbdtrack)
 rgbd_test(NAME app_progress_bar_test SOURCES progress_bar_test.cc ${PROJECT_SOURCE_DIR}/app/progress_bar.cc LIBS rgbd_tracking)

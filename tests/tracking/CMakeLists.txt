@@ -21,8 +21,15 @@ foreach(name
     dataset
     evaluation
     eval_job
+    hog_features
+    svm_detector
+    tracker
+    opencv_trackers
+    track_job
   )
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.cc)
-    rgbd_test(NAME tracking_${name}_test SOURCES ${name}_test.cc LIBS ${TRACKING_TEST_LIBS})
-  endif()
+  rgbd_test(NAME tracking_${name}_test SOURCES ${name}_test.cc LIBS ${TRACKING_TEST_LIBS})
 endforeach()
+# Compares our defaults with OpenCV's Params().
+target_link_libraries(tracking_opencv_trackers_test PRIVATE opencv_tracking opencv_video)
+# Compares our HOG with VLFeat's vl_hog_put_image.
+target_link_libraries(tracking_hog_features_test PRIVATE rgbd::vlfeat)

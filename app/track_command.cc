@@ -1,0 +1,133 @@
+// rgbdtrack track: one tracker over one sequence, or several trackers over a
+// dataset (DESIGN.md section 8). The last line of stdout is "fps: <number>",
+// which users' scripts read.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/command.h"
+#include "app/progress_bar.h"
+#include "tracking/track_job.h"
+#include "tracking/tracker.h"
+
+namespace rgbd::app {
+namespace {
+
+struct TrackOptions {
+  std::vector<std::string> trackers;
+  std::string sequence;
+  std::string dataset;
+  std::string out;
+  int threads = 1;
+};
+
+std::string FormatFps(double fps) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(2) << fps;
+  return text.str();
+}
+
+// Checked while parsing, so that a bad combination is one usage message.
+void Validate(const TrackOptions& options) {
+  if (options.sequence.empty() == options.dataset.empty()) {
+    throw CLI::ValidationError("--sequence/--dataset", "give exactly one of them");
+  }
+  if (!options.sequence.empty() && options.trackers.size() != 1) {
+    throw CLI::ValidationError(
+        "--tracker", "--sequence takes one tracker; use --dataset for several");
+  }
+}
+
+int RunSequence(const TrackOptions& options) {
+  tracking::TrackJobOptions job;
+  job.tracker = options.trackers.front();
+  job.sequence_dir = options.sequence;
+  job.results_file = options.out;
+  ProgressBar bar("track " + job.tracker);
+  const std::optional<tracking::TrackRun> run =
+      tracking::TrackJob(job).Run([&bar](double fraction) {
+        bar.Update(fraction);
+        return true;
+      });
+  bar.Finish();
+  std::cout << "wrote " << options.out << " (" << run->results.size() << " frames, "
+            << run->tracker << " on " << run->sequence << ")\n";
+  std::cout << "fps: " << FormatFps(run->timing.Fps()) << "\n";
+  return 0;
+}
+
+int RunDataset(const TrackOptions& options) {
+  tracking::TrackBatchOptions job;
+  job.dataset_dir = options.dataset;
+  job.trackers = options.trackers;
+  job.results_dir = options.out;
+  job.num_threads = options.threads;
+  ProgressBar bar("track");
+  const std::optional<tracking::TrackBatchReport> report =
+      tracking::TrackBatchJob(job).Run([&bar](double fraction) {
+        bar.Update(fraction);
+        return true;
+      });
+  bar.Finish();
+  std::cout << report->sequences.size() << " sequences, results in " << options.out
+            << "\n";
+  std::cout << std::left << std::setw(12) << "tracker" << std::right << std::setw(10)
+            << "frames" << std::setw(12) << "seconds" << std::setw(12) << "fps"
+            << "\n";
+  for (size_t t = 0; t < report->trackers.size(); ++t) {
+    const tracking::TrackTiming& timing = report->timings[t];
+    std::cout << std::left << std::setw(12) << report->trackers[t] << std::right
+              << std::setw(10) << timing.updates << std::setw(12) << std::fixed
+              << std::setprecision(3) << timing.update_seconds << std::setw(12)
+              << FormatFps(timing.Fps()) << "\n";
+  }
+  std::cout << "fps: " << FormatFps(report->overall.Fps()) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void RegisterTrackCommand(CLI::App& app, Action& action) {
+  auto options = std::make_shared<TrackOptions>();
+  std::string names;
+  for (const std::string& name : tracking::TrackerNames()) {
+    names += names.empty() ? "" : ", ";
+    names += name;
+  }
+  CLI::App* sub = app.add_subcommand(
+      "track", "Run trackers over a sequence or a dataset and write PTB results files");
+  sub->add_option("--tracker",
+                  options->trackers,
+                  "Tracker name (case-insensitive); with --dataset, several "
+                  "comma-separated. Known: " +
+                      names)
+      ->required()
+      ->delimiter(',');
+  sub->add_option("--sequence", options->sequence, "A sequence folder (PTB format)");
+  sub->add_option("--dataset",
+                  options->dataset,
+                  "A dataset folder: DIR/<seq>/ and DIR/manifest.json (or manifest.csv)");
+  sub->add_option("--out",
+                  options->out,
+                  "With --sequence: the results FILE; with --dataset: RESDIR, "
+                  "written as RESDIR/<tracker>/<seq>.txt")
+      ->required();
+  sub->add_option("--threads",
+                  options->threads,
+                  "With --dataset: sequences tracked in parallel (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->callback([&action, options] {
+    Validate(*options);
+    action = [options] {
+      return options->sequence.empty() ? RunDataset(*options) : RunSequence(*options);
+    };
+  });
+}
+
+}  // namespace rgbd::app

@@ -1,0 +1,73 @@
+// Frames per second of every registered tracker on the same 640x480
+// synthetic clip (the demo scene, rendered in memory, so that no disk time
+// is counted), timing Update() only, as `rgbdtrack track` does. Compare the
+// rows as ratios (the machines are noisy); the items_per_second column is
+// the fps on one thread.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tracking/synth_suite.h"
+#include "tracking/tracker.h"
+
+namespace rgbd::tracking {
+namespace {
+
+constexpr int kFrames = 40;
+
+struct Clip {
+  std::vector<RgbdFrame> frames;
+  Box init;
+};
+
+const Clip& BenchClip() {
+  static const Clip clip = [] {
+    SynthSpec spec = DemoSpec();
+    spec.num_frames = kFrames;
+    const SynthScene scene(spec);
+    Clip out;
+    for (int i = 0; i < scene.NumFrames(); ++i) {
+      SynthFrame frame = scene.Render(i, /*with_buffers=*/false);
+      if (i == 0) out.init = *frame.truth.box;
+      out.frames.push_back(std::move(frame.rgbd));
+    }
+    return out;
+  }();
+  return clip;
+}
+
+void BM_TrackerUpdate(benchmark::State& state, const std::string& name) {
+  const Clip& clip = BenchClip();
+  std::unique_ptr<Tracker> tracker = CreateTracker(name);
+  tracker->Init(clip.frames[0], clip.init);
+  size_t i = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker->Update(clip.frames[i]));
+    if (++i == clip.frames.size()) {
+      // Start again from the first frame, untimed like in a run.
+      state.PauseTiming();
+      tracker->Init(clip.frames[0], clip.init);
+      i = 1;
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// One row per name of the registry, so that new trackers appear by
+// themselves.
+const bool kRegistered = [] {
+  for (const std::string& name : TrackerNames()) {
+    benchmark::RegisterBenchmark(("BM_TrackerUpdate/" + name).c_str(), BM_TrackerUpdate, name)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(1.0);
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace rgbd::tracking
+
+BENCHMARK_MAIN();

@@ -1,0 +1,152 @@
+// `rgbdtrack track` on the real binary: the contract of DESIGN.md section 8
+// (the forms, the results files, the "fps: <number>" last line, one clear
+// message and a non-zero exit on bad input).
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_support.h"
+#include "tracking/dataset.h"
+#include "tracking/ptb_format.h"
+#include "tracking/synth_scene.h"
+
+namespace rgbd {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kFrames = 6;
+
+struct CommandRun {
+  int status = -1;
+  std::string out;  // stdout only
+  std::string err;  // stderr
+};
+
+CommandRun RunRgbdtrack(const std::string& args, const fs::path& err_file) {
+  const std::string command =
+      std::string(RGBDTRACK_BINARY) + " " + args + " 2>" + err_file.string();
+  CommandRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.err = test::ReadFile(err_file);
+  return run;
+}
+
+std::string LastLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// "fps: <number>" with a positive number; -1 when the line is malformed.
+double FpsOf(const std::string& line) {
+  static const std::regex kFps(R"(^fps: ([0-9]+(\.[0-9]+)?)$)");
+  std::smatch match;
+  if (!std::regex_match(line, match, kFps)) return -1.0;
+  return std::stod(match[1]);
+}
+
+class TrackCommandTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir("rgbdtrack_track_cli");
+    std::vector<tracking::ManifestEntry> manifest;
+    for (const char* name : {"a", "b"}) {
+      tracking::SynthSpec spec = tracking::SynthSpec().WithImageSize(320, 240);
+      spec.name = name;
+      spec.num_frames = kFrames;
+      ASSERT_TRUE(tracking::WriteSynthSequence(spec, Dataset() / name));
+      manifest.push_back({name, {"human"}});
+    }
+    tracking::WriteManifest(Dataset() / "manifest.json", manifest);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path Dataset() { return dir_->path() / "dataset"; }
+
+  CommandRun Run(const std::string& args) { return RunRgbdtrack(args, out_ / "stderr.txt"); }
+
+  static test::TempDir* dir_;
+  test::TempDir out_{"rgbdtrack_track_cli_out"};
+};
+
+test::TempDir* TrackCommandTest::dir_ = nullptr;
+
+TEST_F(TrackCommandTest, OneSequence) {
+  const fs::path file = out_ / "a.txt";
+  const CommandRun run = Run("track --tracker KCF --sequence " + (Dataset() / "a").string() +
+                             " --out " + file.string());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  EXPECT_GT(FpsOf(LastLine(run.out)), 0.0) << run.out;
+  const std::vector<tracking::TrackResult> results = tracking::ReadPtbResults(file);
+  ASSERT_EQ(static_cast<int>(results.size()), kFrames);
+  ASSERT_TRUE(results[0].box);
+  EXPECT_EQ(*results[0].box, tracking::ReadPtbInit(Dataset() / "a" / "init.txt"));
+  // Six columns: the confidence is written.
+  const std::string text = test::ReadFile(file);
+  const std::string first = text.substr(0, text.find('\n'));
+  EXPECT_EQ(std::count(first.begin(), first.end(), ','), 5) << first;
+}
+
+TEST_F(TrackCommandTest, DatasetWithSeveralTrackers) {
+  const fs::path results = out_ / "results";
+  const CommandRun run = Run("track --tracker kcf,MOSSE --dataset " + Dataset().string() +
+                             " --out " + results.string() + " --threads 2");
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  EXPECT_GT(FpsOf(LastLine(run.out)), 0.0) << run.out;
+  // The per-tracker table precedes the last line.
+  EXPECT_NE(run.out.find("kcf"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("mosse"), std::string::npos) << run.out;
+  for (const char* tracker : {"kcf", "mosse"}) {
+    for (const char* sequence : {"a", "b"}) {
+      const fs::path file = tracking::ResultsFile(results, tracker, sequence);
+      ASSERT_TRUE(fs::exists(file)) << file;
+      EXPECT_EQ(static_cast<int>(tracking::ReadPtbResults(file).size()), kFrames);
+    }
+  }
+}
+
+TEST_F(TrackCommandTest, BadInputIsOneMessageAndNonZeroExit) {
+  CommandRun run = Run("track --tracker nosuch --sequence " + (Dataset() / "a").string() +
+                       " --out " + (out_ / "x.txt").string());
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("unknown tracker \"nosuch\""), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("medianflow"), std::string::npos) << run.err;
+
+  run = Run("track --tracker kcf --sequence " + (out_ / "missing").string() + " --out " +
+            (out_ / "x.txt").string());
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("missing"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out_ / "x.txt"));
+
+  // Neither or both of --sequence and --dataset; several trackers on one
+  // sequence.
+  run = Run("track --tracker kcf --out " + (out_ / "x.txt").string());
+  EXPECT_NE(run.status, 0);
+  run = Run("track --tracker kcf,mil --sequence " + (Dataset() / "a").string() + " --out " +
+            (out_ / "x.txt").string());
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("--dataset"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace rgbd
