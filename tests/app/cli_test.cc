@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
 #include "tracking/ptb_format.h"
 #include "tracking/sequence.h"
@@ -14,23 +15,8 @@
 namespace rgbd {
 namespace {
 
-struct CommandRun {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandRun RunRgbdtrack(const std::string& args, const std::string& env = "") {
-  const std::string command = env + " " + RGBDTRACK_BINARY + " " + args + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using test::CommandRun;
+using test::RunRgbdtrack;
 
 TEST(CliTest, HelpListsTheSubcommands) {
   const CommandRun run = RunRgbdtrack("--help");

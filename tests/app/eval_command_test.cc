@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
 #include "tracking/ptb_format.h"
 
@@ -17,24 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandRun RunRgbdtrack(const std::string& args) {
-  const std::string command = std::string(RGBDTRACK_BINARY) + " " + args + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using test::CommandRun;
+using test::RunRgbdtrack;
 
 // A two-sequence dataset of synthetic ground truths (one with a gap), a CSV
 // manifest, and results: "exact" (the ground truth, flag column), "blind"

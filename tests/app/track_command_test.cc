@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
 #include "tracking/dataset.h"
 #include "tracking/ptb_format.h"
@@ -24,27 +25,8 @@ namespace fs = std::filesystem;
 
 constexpr int kFrames = 6;
 
-struct CommandRun {
-  int status = -1;
-  std::string out;  // stdout only
-  std::string err;  // stderr
-};
-
-CommandRun RunRgbdtrack(const std::string& args, const fs::path& err_file) {
-  const std::string command =
-      std::string(RGBDTRACK_BINARY) + " " + args + " 2>" + err_file.string();
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.err = test::ReadFile(err_file);
-  return run;
-}
+using test::CommandRun;
+using test::RunRgbdtrack;
 
 std::string LastLine(const std::string& text) {
   std::istringstream in(text);
@@ -83,7 +65,7 @@ class TrackCommandTest : public ::testing::Test {
   }
   static fs::path Dataset() { return dir_->path() / "dataset"; }
 
-  CommandRun Run(const std::string& args) { return RunRgbdtrack(args, out_ / "stderr.txt"); }
+  CommandRun Run(const std::string& args) { return RunRgbdtrack(args); }
 
   static test::TempDir* dir_;
   test::TempDir out_{"rgbdtrack_track_cli_out"};
