@@ -505,43 +505,44 @@ Eigen::Matrix3d SynthFrameFromZ(const Eigen::Vector3d& z_axis) {
   return r;
 }
 
+namespace {
+SynthPrimitive MakePrimitive(SynthShape shape,
+                             const Eigen::Isometry3d& pose,
+                             const Eigen::Vector3d& size,
+                             const SynthMaterial& material,
+                             uint16_t id) {
+  SynthPrimitive p;
+  p.shape = shape;
+  p.pose = pose;
+  p.size = size;
+  p.material = material;
+  p.id = id;
+  return p;
+}
+}  // namespace
+
 SynthPrimitive SynthSphere(const Eigen::Vector3d& center,
                            double radius,
                            const SynthMaterial& material,
                            uint16_t id) {
-  SynthPrimitive p;
-  p.shape = SynthShape::kEllipsoid;
-  p.pose.translation() = center;
-  p.size = Eigen::Vector3d::Constant(radius);
-  p.material = material;
-  p.id = id;
-  return p;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = center;
+  return MakePrimitive(SynthShape::kEllipsoid, pose, Eigen::Vector3d::Constant(radius), material,
+                       id);
 }
 
 SynthPrimitive SynthEllipsoid(const Eigen::Isometry3d& pose,
                               const Eigen::Vector3d& semi_axes,
                               const SynthMaterial& material,
                               uint16_t id) {
-  SynthPrimitive p;
-  p.shape = SynthShape::kEllipsoid;
-  p.pose = pose;
-  p.size = semi_axes;
-  p.material = material;
-  p.id = id;
-  return p;
+  return MakePrimitive(SynthShape::kEllipsoid, pose, semi_axes, material, id);
 }
 
 SynthPrimitive SynthBox(const Eigen::Isometry3d& pose,
                         const Eigen::Vector3d& half_extents,
                         const SynthMaterial& material,
                         uint16_t id) {
-  SynthPrimitive p;
-  p.shape = SynthShape::kBox;
-  p.pose = pose;
-  p.size = half_extents;
-  p.material = material;
-  p.id = id;
-  return p;
+  return MakePrimitive(SynthShape::kBox, pose, half_extents, material, id);
 }
 
 namespace {
