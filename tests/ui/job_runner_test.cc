@@ -43,13 +43,14 @@ TEST(JobRunnerTest, CancelStopsTheJobAtItsNextCheck) {
       QThread::msleep(1);
     }
   }));
-  QThread::msleep(20);
+  // Cancel once the job is surely running (bounded wait, not a timing assertion).
+  for (int i = 0; i < 5000 && steps.load() == 0; ++i) QThread::msleep(1);
+  ASSERT_GT(steps.load(), 0);
   runner.Cancel();
   ASSERT_TRUE(finished.wait(5000));
   const QList<QVariant> end = finished.takeFirst();
   EXPECT_FALSE(end.at(0).toBool());
   EXPECT_TRUE(end.at(1).toBool());
-  EXPECT_GT(steps.load(), 0);
 }
 
 TEST(JobRunnerTest, AnExceptionBecomesTheErrorMessage) {

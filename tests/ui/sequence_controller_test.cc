@@ -52,11 +52,12 @@ TEST(SequenceControllerTest, AFailedOpenKeepsTheCurrentSequence) {
 TEST(SequenceControllerTest, AMissingFrameFileIsReportedAndTheSequenceStaysOpen) {
   test::TempDir dir;
   const auto seq = test::WriteTinyPtbSequence(dir.path(), "tiny", 4);
+  // Removed before opening: the prefetcher would otherwise have read it already.
+  const auto files = tracking::ReadSequenceInfo(seq).frames;
+  std::filesystem::remove(files[3].color);
   SequenceController controller;
   QString error;
   ASSERT_TRUE(controller.Open(QString::fromStdString(seq.string()), &error));
-  const auto& files = controller.sequence()->Info().frames;
-  std::filesystem::remove(files[3].color);
   QSignalSpy failed(&controller, &SequenceController::frameFailed);
   controller.SetIndex(3);
   ASSERT_EQ(failed.count(), 1);
