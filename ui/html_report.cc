@@ -136,9 +136,10 @@ void WriteHtmlReport(const tracking::EvalReport& report,
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>rgbdtrack "
           "evaluation</title>\n<style>body{font-family:sans-serif;margin:24px;max-width:1400px}"
           "table{border-collapse:collapse;margin:8px 0 24px}td,th{border:1px solid #ccc;"
-          "padding:3px 8px;text-align:right}td:first-child,th:first-child{text-align:left}"
+          "padding:3px 8px;text-align:right;white-space:nowrap}td:first-child,th:first-child{text-align:left}"
           "td.best{font-weight:bold;background:#e8f4ea}.plots{display:flex;flex-wrap:wrap;"
-          "gap:12px}.plots svg{border:1px solid #ddd}</style></head><body>\n"
+          "gap:12px}.plots svg{border:1px solid #ddd;width:32%;min-width:420px;height:auto}"
+          "</style></head><body>\n"
        << "<h1>rgbdtrack evaluation</h1>\n<p>" << report.trackers.size() << " trackers, "
        << report.sequences.size() << " sequences; success counts u<sub>i</sub> = (r<sub>i</sub> "
        << (report.options.comparison == tracking::SuccessComparison::kAtLeast ? "&ge;" : "&gt;")
