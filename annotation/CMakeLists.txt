@@ -1,5 +1,9 @@
 # The Qt-free annotation model.
 add_library(rgbd_annotation
   annotation_track.cc
+  annotation_io.cc
+  annotation_session.cc
+  journal.cc
+  export.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

@@ -1,6 +1,7 @@
 #include "annotation/annotation_track.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace rgbd::annotation {
@@ -35,6 +36,13 @@ const char* ToString(Provenance provenance) {
   return "?";
 }
 
+bool operator==(const FrameAnnotation& a, const FrameAnnotation& b) {
+  const bool same_confidence =
+      a.confidence == b.confidence || (std::isnan(a.confidence) && std::isnan(b.confidence));
+  return a.box == b.box && a.visibility == b.visibility && a.provenance == b.provenance &&
+         a.keyframe == b.keyframe && same_confidence;
+}
+
 AnnotationTrack::AnnotationTrack(int length) {
   if (length < 0) throw std::invalid_argument("AnnotationTrack: negative length");
   frames_.resize(static_cast<size_t>(length));
@@ -58,7 +66,7 @@ const FrameAnnotation& AnnotationTrack::At(int index) const {
 }
 
 void AnnotationTrack::Set(int index, const FrameAnnotation& annotation) {
-  if (!annotation.IsConsistent()) {
+  if (!annotation.IsValid()) {
     throw std::invalid_argument(std::string("AnnotationTrack::Set: a ") +
                                 ToString(annotation.visibility) + " frame " +
                                 (annotation.box ? "with an invalid box or a box" : "without a box"));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,19 +35,35 @@ inline bool HasBox(Visibility v) {
   return v == Visibility::kVisible || v == Visibility::kPartlyOccluded;
 }
 
+// A confidence that was not given (manual frames, imported ground truth).
+inline constexpr double kNoConfidence = std::numeric_limits<double>::quiet_NaN();
+
 struct FrameAnnotation {
   tracking::MaybeBox box;
   Visibility visibility = Visibility::kVisible;
   Provenance provenance = Provenance::kNone;
   bool keyframe = false;
+  // The tracker's confidence in a proposal (in [0, 1] for most trackers);
+  // kNoConfidence when there is none.
+  double confidence = kNoConfidence;
+
+  bool HasConfidence() const { return !std::isnan(confidence); }
+  bool IsAnnotated() const { return provenance != Provenance::kNone; }
 
   // A box exactly when the visibility says the target can be seen.
   bool IsConsistent() const { return box.has_value() == HasBox(visibility) && (!box || box->IsValid()); }
+  // What AnnotationTrack::Set accepts: a consistent annotation, or a frame
+  // that is not annotated at all (and so has no box).
+  bool IsValid() const { return IsAnnotated() ? IsConsistent() : !box.has_value(); }
   // Confirmed by a person: re-tracking never overwrites it.
   bool IsConfirmed() const {
     return provenance == Provenance::kManual || provenance == Provenance::kAcceptedProposal;
   }
 };
+
+// Field by field; two missing confidences (NaN) are equal.
+bool operator==(const FrameAnnotation& a, const FrameAnnotation& b);
+inline bool operator!=(const FrameAnnotation& a, const FrameAnnotation& b) { return !(a == b); }
 
 // The annotation of one target over a whole sequence, one entry per frame.
 class AnnotationTrack {
@@ -60,14 +78,18 @@ class AnnotationTrack {
 
   int Length() const { return static_cast<int>(frames_.size()); }
   const FrameAnnotation& At(int index) const;
-  // Throws std::invalid_argument for an inconsistent annotation (a box on a
-  // fully occluded frame, say) and std::out_of_range for a bad index.
+  // Throws std::invalid_argument for an annotation that is not IsValid() (a
+  // box on a fully occluded frame, say) and std::out_of_range for a bad index.
   void Set(int index, const FrameAnnotation& annotation);
 
   // The boxes as the benchmark formats store them: none where the target is
   // not visible or the frame is not annotated.
   std::vector<tracking::MaybeBox> Boxes() const;
   int CountAnnotated() const;
+  const std::vector<FrameAnnotation>& Frames() const { return frames_; }
+
+  bool operator==(const AnnotationTrack& other) const { return frames_ == other.frames_; }
+  bool operator!=(const AnnotationTrack& other) const { return !(*this == other); }
 
  private:
   std::vector<FrameAnnotation> frames_;

@@ -52,5 +52,29 @@ TEST(AnnotationTrackTest, UnreviewedProposalsAreNotConfirmed) {
   EXPECT_STREQ(ToString(track.At(0).provenance), "unreviewed proposal");
 }
 
+TEST(AnnotationTrackTest, ConfidenceDefaultsToNoneAndNanConfidencesCompareEqual) {
+  FrameAnnotation a{Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kManual, false};
+  EXPECT_FALSE(a.HasConfidence());
+  FrameAnnotation b = a;
+  EXPECT_EQ(a, b);  // NaN == NaN for this comparison
+  b.confidence = 0.5;
+  EXPECT_TRUE(b.HasConfidence());
+  EXPECT_NE(a, b);
+  a.confidence = 0.5;
+  EXPECT_EQ(a, b);
+  a.keyframe = true;
+  EXPECT_NE(a, b);
+}
+
+TEST(AnnotationTrackTest, AcceptsAFrameThatIsNotAnnotatedButNotOneWithABox) {
+  AnnotationTrack track(2);
+  track.Set(0, {Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kManual, false});
+  EXPECT_NO_THROW(track.Set(0, FrameAnnotation{}));
+  EXPECT_FALSE(track.At(0).IsAnnotated());
+  FrameAnnotation stray_box{Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kNone, false};
+  EXPECT_FALSE(stray_box.IsValid());
+  EXPECT_THROW(track.Set(1, stray_box), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rgbd::annotation

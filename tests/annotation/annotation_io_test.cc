@@ -1,0 +1,155 @@
+#include "annotation/annotation_io.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/test_support.h"
+#include "tracking/data_error.h"
+
+namespace rgbd::annotation {
+namespace {
+
+using tracking::Box;
+using tracking::DataError;
+
+// One frame of every kind the file must keep apart.
+AnnotationTrack MixedTrack() {
+  AnnotationTrack track(6);
+  track.Set(0, {Box{10, 20, 30, 40}, Visibility::kVisible, Provenance::kManual, true});
+  track.Set(1, {Box{11.25, 20, 29.5, 40}, Visibility::kPartlyOccluded,
+                Provenance::kUnreviewedProposal, false, 0.1 + 0.2});
+  track.Set(2, {std::nullopt, Visibility::kFullyOccluded, Provenance::kManual, false});
+  track.Set(3, {std::nullopt, Visibility::kOutOfView, Provenance::kAcceptedProposal, true, 0.25});
+  track.Set(4, {Box{1e-3, 2, 3, 4}, Visibility::kVisible, Provenance::kInterpolated, false});
+  return track;  // frame 5 is not annotated
+}
+
+// Writes `text` as a file and returns the DataError reading it throws.
+DataError ReadError(const test::TempDir& dir, const std::string& text) {
+  const auto file = dir / "bad.rgbdann";
+  test::WriteFile(file, text);
+  try {
+    ReadAnnotation(file);
+  } catch (const DataError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no DataError for:\n" << text;
+  return DataError("", "");
+}
+
+const char* const kHeader = "rgbdann 1\nlength 2\n";
+const char* const kGoodFrame =
+    "0 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none\n";
+
+TEST(AnnotationIoTest, FileKeepsEveryFieldOfEveryFrameExactly) {
+  test::TempDir dir;
+  const AnnotationTrack track = MixedTrack();
+  WriteAnnotation(dir / "seq.rgbdann", track);
+  const AnnotationTrack read = ReadAnnotation(dir / "seq.rgbdann");
+  ASSERT_EQ(read.Length(), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(read.At(i), track.At(i)) << "frame " << i;
+  EXPECT_EQ(read.At(1).confidence, 0.1 + 0.2);  // shortest round-trip text, not rounded
+  EXPECT_FALSE(read.At(5).IsAnnotated());
+}
+
+TEST(AnnotationIoTest, TextFormatIsTheDocumentedOne) {
+  AnnotationTrack track(2);
+  track.Set(0, {Box{10, 20, 30, 40}, Visibility::kVisible, Provenance::kManual, true});
+  track.Set(1, {Box{11, 20, 29, 40}, Visibility::kPartlyOccluded, Provenance::kUnreviewedProposal,
+                false, 0.82});
+  EXPECT_EQ(FormatAnnotation(track),
+            "rgbdann 1\n"
+            "length 2\n"
+            "0 visibility=visible provenance=manual keyframe=1 box=10,20,30,40 confidence=none\n"
+            "1 visibility=partly_occluded provenance=unreviewed keyframe=0 box=11,20,29,40 "
+            "confidence=0.82\n");
+}
+
+TEST(AnnotationIoTest, KeysInAnyOrderCommentsAndBlankLinesAreAccepted) {
+  const std::string text =
+      "# saved by hand\nrgbdann 1\n\nlength 1\n"
+      "0 box=none confidence=none keyframe=0 provenance=manual visibility=out_of_view\n";
+  const AnnotationTrack track = ParseAnnotation(text, "x.rgbdann");
+  EXPECT_EQ(track.At(0).visibility, Visibility::kOutOfView);
+  EXPECT_FALSE(track.At(0).box.has_value());
+}
+
+TEST(AnnotationIoTest, TruncatedFileIsADataErrorSayingHowFarItGot) {
+  test::TempDir dir;
+  const DataError error = ReadError(dir, std::string(kHeader) + kGoodFrame);
+  EXPECT_EQ(error.file(), (dir / "bad.rgbdann").string());
+  EXPECT_NE(error.message().find("after 1 of 2 frames"), std::string::npos) << error.what();
+}
+
+TEST(AnnotationIoTest, BadFrameLinesNameTheFileAndLine) {
+  test::TempDir dir;
+  const std::string header = kHeader + std::string(kGoodFrame);
+  struct Case {
+    std::string line;
+    std::string words;
+  };
+  const Case cases[] = {
+      {"1 visibility=hidden provenance=manual keyframe=0 box=none confidence=none", "visibility"},
+      {"1 visibility=fully_occluded provenance=manual keyframe=0 box=1,2,3,4 confidence=none",
+       "fully occluded"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=none confidence=none", "without a box"},
+      {"1 visibility=visible provenance=manual keyframe=2 box=1,2,3,4 confidence=none", "keyframe"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3 confidence=none", "4"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4", "confidence"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=x", "confidence"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none flag=1",
+       "unknown key"},
+      {"2 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none",
+       "expected frame 1"},
+  };
+  for (const Case& c : cases) {
+    const DataError error = ReadError(dir, header + c.line + "\n");
+    EXPECT_EQ(error.line(), 4) << c.line;
+    EXPECT_EQ(error.file(), (dir / "bad.rgbdann").string());
+    EXPECT_NE(std::string(error.what()).find(c.words), std::string::npos)
+        << c.line << " -> " << error.what();
+  }
+}
+
+TEST(AnnotationIoTest, NewerVersionsAndOtherFilesAreRefusedOnLineOne) {
+  test::TempDir dir;
+  const DataError newer = ReadError(dir, "rgbdann 2\nlength 0\n");
+  EXPECT_EQ(newer.line(), 1);
+  EXPECT_NE(newer.message().find("version 2"), std::string::npos);
+  const DataError other = ReadError(dir, "178,162,121,156,1\n");
+  EXPECT_EQ(other.line(), 1);
+  const DataError extra = ReadError(dir, std::string("rgbdann 1\nlength 1\n") + kGoodFrame + kGoodFrame);
+  EXPECT_EQ(extra.line(), 4);
+}
+
+TEST(AnnotationIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporaryFile) {
+  test::TempDir dir;
+  const auto file = dir / "seq.rgbdann";
+  WriteAnnotation(file, AnnotationTrack(3));
+  WriteAnnotation(file, MixedTrack());
+  EXPECT_EQ(ReadAnnotation(file).Length(), 6);
+  int entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    ++entries;
+    EXPECT_EQ(entry.path().filename(), "seq.rgbdann");
+  }
+  EXPECT_EQ(entries, 1);
+  EXPECT_THROW(WriteAnnotation(dir / "missing" / "seq.rgbdann", MixedTrack()), DataError);
+}
+
+TEST(AnnotationIoTest, TokensRoundTripAndUnknownOnesAreNone) {
+  for (Visibility v : {Visibility::kVisible, Visibility::kPartlyOccluded, Visibility::kFullyOccluded,
+                       Visibility::kOutOfView}) {
+    EXPECT_EQ(ParseVisibility(ToToken(v)), v);
+  }
+  for (Provenance p : {Provenance::kNone, Provenance::kManual, Provenance::kAcceptedProposal,
+                       Provenance::kUnreviewedProposal, Provenance::kInterpolated}) {
+    EXPECT_EQ(ParseProvenance(ToToken(p)), p);
+  }
+  EXPECT_FALSE(ParseVisibility("partly occluded").has_value());
+  EXPECT_FALSE(ParseProvenance("Manual").has_value());
+}
+
+}  // namespace
+}  // namespace rgbd::annotation
