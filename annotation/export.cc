@@ -332,7 +332,9 @@ AnnotationTrack ImportMot(const path& dir, const ImportOptions& options) {
   const path file = MotFile(dir);
   const std::map<int, FrameAnnotation> rows = ReadMotRows(file, options.mot_id);
   const int last = rows.empty() ? 0 : rows.rbegin()->first;
-  std::vector<FrameAnnotation> frames(static_cast<std::size_t>(last),
+  // Frames without a row are absent, up to the end of the sequence.
+  const int count = std::max(last, options.length);
+  std::vector<FrameAnnotation> frames(static_cast<std::size_t>(count),
                                       ImportedFrame(std::nullopt, Visibility::kVisible, Visibility::kFullyOccluded));
   for (const auto& [frame, annotation] : rows) frames[frame - 1] = annotation;
   return ToTrack(frames, options.length, file);

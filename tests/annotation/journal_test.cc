@@ -1,1 +1,325 @@
+#include "annotation/journal.h"
+
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "annotation/annotation_io.h"
+#include "annotation/annotation_session.h"
+#include "tests/test_support.h"
+#include "tests/warning_capture.h"
+#include "tracking/data_error.h"
+
+namespace rgbd::annotation {
+namespace {
+
+using tracking::Box;
+using tracking::DataError;
+
+FrameAnnotation Manual(double x) {
+  return {Box{x, 2, 30, 40}, Visibility::kVisible, Provenance::kManual, false};
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string Join(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  return text;
+}
+
+// A saved file of `length` frames with a session whose edits are journaled.
+struct Fixture {
+  test::TempDir dir;
+  std::filesystem::path file = dir / "seq.rgbdann";
+  std::filesystem::path journal = Journal::PathFor(file);
+
+  AnnotationSession Open(int length = 10) { return AnnotationSession::Open(file, length); }
+  std::string JournalText() const { return test::ReadFile(journal); }
+};
+
+TEST(JournalTest, EveryEditIsInTheJournalAtOnceInTheDocumentedFormat) {
+  Fixture f;
+  AnnotationSession session = f.Open(5);
+  EXPECT_FALSE(HasJournal(f.file));  // created by the first edit
+  session.SetRange(1, {Manual(1), Manual(2), Manual(3)});
+  const std::vector<std::string> lines = Lines(f.JournalText());
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].rfind("rgbdann-journal 1 length=5 crc=", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("1 set 1 visibility=visible provenance=manual keyframe=0 box=1,2,30,40 "
+                           "confidence=none crc=",
+                           0),
+            0u)
+      << lines[1];
+  EXPECT_EQ(lines[4].rfind("1 end edit frames=3 crc=", 0), 0u) << lines[4];
+  // Not saved, yet nothing is lost.
+  EXPECT_EQ(Recover(f.file).track, session.track());
+}
+
+TEST(JournalTest, UndoAndRedoAreJournaledAsTheStatesTheyRestore) {
+  Fixture f;
+  AnnotationSession session = f.Open();
+  session.SetFrame(0, Manual(1));
+  session.SetFrame(0, Manual(2));
+  session.SetRange(3, {Manual(3), Manual(4)});
+  session.Undo();
+  session.Undo();
+  session.Redo();
+  const Recovery recovery = Recover(f.file);
+  EXPECT_TRUE(recovery.journal_found);
+  EXPECT_EQ(recovery.entries_replayed, 6);
+  EXPECT_EQ(recovery.frames_replayed, 8);
+  EXPECT_TRUE(recovery.warnings.empty());
+  EXPECT_EQ(recovery.track, session.track());
+  EXPECT_EQ(*recovery.track.At(0).box, (Box{2, 2, 30, 40}));
+  EXPECT_FALSE(recovery.track.At(3).IsAnnotated());
+  EXPECT_NE(f.JournalText().find("end undo frames=2"), std::string::npos);
+  EXPECT_NE(f.JournalText().find("end redo frames=1"), std::string::npos);
+}
+
+TEST(JournalTest, SaveRemovesTheJournalAndRecoverThenReadsTheSavedFile) {
+  Fixture f;
+  AnnotationSession session = f.Open();
+  session.SetFrame(4, Manual(4));
+  session.Save();
+  EXPECT_FALSE(HasJournal(f.file));
+  const Recovery recovery = Recover(f.file);
+  EXPECT_FALSE(recovery.journal_found);
+  EXPECT_EQ(recovery.track, session.track());
+  session.SetFrame(5, Manual(5));  // a new journal over the new save
+  const Recovery after = Recover(f.file);
+  EXPECT_EQ(after.entries_replayed, 1);
+  EXPECT_EQ(after.track, session.track());
+}
+
+TEST(JournalTest, ReplayingAnOldJournalOverTheNewerSaveChangesNothing) {
+  // A crash between the rename of the save and the removal of the journal.
+  Fixture f;
+  AnnotationSession session = f.Open();
+  session.SetFrame(1, Manual(1));
+  session.SetFrame(1, Manual(7));
+  session.Undo();
+  const std::string journal = f.JournalText();
+  session.Save();
+  test::WriteFile(f.journal, journal);
+  EXPECT_EQ(Recover(f.file).track, ReadAnnotation(f.file));
+}
+
+TEST(JournalTest, ATruncatedLastLineIsDroppedWithAWarning) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open();
+    session.SetFrame(0, Manual(1));
+    session.SetFrame(1, Manual(2));
+    session.SetFrame(2, Manual(3));
+  }
+  const std::string text = f.JournalText();
+  // Cut the last entry's closing line in the middle, as a kill during the write would.
+  test::WriteFile(f.journal, text.substr(0, text.size() - 12));
+  test::WarningCapture warnings;
+  const Recovery recovery = Recover(f.file);
+  EXPECT_EQ(recovery.entries_replayed, 2);
+  EXPECT_TRUE(recovery.track.At(1).IsAnnotated());
+  EXPECT_FALSE(recovery.track.At(2).IsAnnotated());
+  ASSERT_EQ(recovery.warnings.size(), 2u);  // the torn line, and the entry it leaves open
+  EXPECT_NE(recovery.warnings[0].find(f.journal.string() + ":7"), std::string::npos)
+      << recovery.warnings[0];
+  EXPECT_EQ(warnings.Warnings(), recovery.warnings);
+
+  // Reopening cuts the torn entry off, so that new edits follow good lines.
+  {
+    AnnotationSession session = AnnotationSession::Open(f.file, 10);
+    EXPECT_TRUE(session.IsDirty());
+    EXPECT_EQ(session.track(), recovery.track);
+    session.SetFrame(9, Manual(9));
+  }
+  const Recovery again = Recover(f.file);
+  EXPECT_TRUE(again.warnings.empty());
+  EXPECT_EQ(again.entries_replayed, 3);
+  EXPECT_TRUE(again.track.At(9).IsAnnotated());
+  EXPECT_NE(f.JournalText().find("3 end edit"), std::string::npos);
+}
+
+TEST(JournalTest, AnEntryWithoutItsClosingLineIsDropped) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open();
+    session.SetFrame(0, Manual(1));
+    session.SetRange(1, {Manual(2), Manual(3)});
+  }
+  std::vector<std::string> lines = Lines(f.JournalText());
+  lines.pop_back();  // "2 end edit frames=2"
+  test::WriteFile(f.journal, Join(lines));
+  const Recovery recovery = Recover(f.file);
+  EXPECT_EQ(recovery.entries_replayed, 1);
+  EXPECT_FALSE(recovery.track.At(1).IsAnnotated());  // all of the entry or none of it
+  EXPECT_FALSE(recovery.track.At(2).IsAnnotated());
+  EXPECT_EQ(recovery.warnings.size(), 1u);
+}
+
+TEST(JournalTest, ADamagedLineBeforeTheEndIsADataErrorNamingFileAndLine) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open();
+    for (int i = 0; i < 3; ++i) session.SetFrame(i, Manual(10 + i));
+  }
+  const std::vector<std::string> good = Lines(f.JournalText());
+  auto expect_error_at = [&](std::vector<std::string> lines, int line, const char* words) {
+    test::WriteFile(f.journal, Join(lines));
+    try {
+      Recover(f.file);
+      ADD_FAILURE() << "no DataError for line " << line;
+    } catch (const DataError& error) {
+      EXPECT_EQ(error.file(), f.journal.string());
+      EXPECT_EQ(error.line(), line);
+      EXPECT_NE(error.message().find(words), std::string::npos) << error.what();
+    }
+  };
+  std::vector<std::string> flipped = good;
+  flipped[3][flipped[3].find("box=11") + 4] = '7';  // x 11 -> 71, checksum no longer matches
+  expect_error_at(flipped, 4, "checksum");
+  std::vector<std::string> dropped = good;
+  dropped.erase(dropped.begin() + 3, dropped.begin() + 5);  // the whole second entry
+  expect_error_at(dropped, 4, "out of order");
+  std::vector<std::string> blank = good;
+  blank[2] = "";
+  expect_error_at(blank, 3, "checksum");
+}
+
+TEST(JournalTest, AJournalForAnotherLengthIsRefused) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open(10);
+    session.SetFrame(0, Manual(1));
+    session.Save();
+    session.SetFrame(1, Manual(1));
+  }
+  WriteAnnotation(f.file, AnnotationTrack(12));
+  EXPECT_THROW(Recover(f.file), DataError);
+  EXPECT_THROW(Journal(f.file, 12), DataError);
+}
+
+TEST(JournalTest, AJournalWithoutASavedFileRecoversANewAnnotation) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open(4);
+    session.SetFrame(3, Manual(3));
+  }
+  ASSERT_FALSE(std::filesystem::exists(f.file));
+  const Recovery recovery = Recover(f.file);
+  EXPECT_EQ(recovery.track.Length(), 4);
+  EXPECT_EQ(*recovery.track.At(3).box, (Box{3, 2, 30, 40}));
+  EXPECT_THROW(Recover(f.dir / "other.rgbdann"), DataError);
+}
+
+TEST(JournalTest, AnEditThatCannotBeJournaledIsNotApplied) {
+  Fixture f;
+  AnnotationSession session = f.Open(4);
+  std::filesystem::create_directories(f.journal);  // the journal cannot be opened
+  EXPECT_THROW(session.SetFrame(0, Manual(1)), DataError);
+  EXPECT_FALSE(session.At(0).IsAnnotated());
+  EXPECT_FALSE(session.CanUndo());
+  EXPECT_FALSE(session.IsDirty());
+  std::filesystem::remove(f.journal);
+  EXPECT_TRUE(session.SetFrame(0, Manual(1)));
+  EXPECT_EQ(Recover(f.file).track, session.track());
+}
+
+TEST(JournalTest, AFailedSaveKeepsTheJournalAndTheDirtyFlag) {
+  Fixture f;
+  AnnotationSession session = f.Open(4);
+  session.SetFrame(2, Manual(2));
+  std::filesystem::create_directories(f.file / "x");  // a folder where the file should go
+  EXPECT_THROW(session.Save(), DataError);
+  EXPECT_TRUE(session.IsDirty());
+  EXPECT_TRUE(HasJournal(f.file));
+  std::filesystem::remove_all(f.file);
+  EXPECT_EQ(Recover(f.file).track, session.track());
+}
+
+// Edit k (0-based) of the crash test: frames 3k, 3k + 1, 3k + 2 get boxes
+// with x = k + 1 (one undo step), and every 7th edit is undone and redone.
+void ApplyCrashEdit(AnnotationSession& session, int k) {
+  const double x = k + 1;
+  session.SetRange(3 * k, {Manual(x), Manual(x), Manual(x)});
+  if (k % 7 == 3) {
+    session.Undo();
+    session.Redo();
+  }
+}
+
+// The child: applies edits and reports each completed one through `fd`
+// until it is killed.
+[[noreturn]] void RunCrashChild(const std::filesystem::path& file, int length, int edits, int fd) {
+  try {
+    AnnotationSession session = AnnotationSession::Open(file, length);
+    for (int k = 0; k < edits; ++k) {
+      ApplyCrashEdit(session, k);
+      const int done = k + 1;
+      if (::write(fd, &done, sizeof(done)) != sizeof(done)) ::_exit(3);
+    }
+  } catch (...) {
+    ::_exit(2);
+  }
+  for (;;) ::pause();  // wait for the kill without saving
+}
+
+TEST(JournalTest, AKilledSessionLosesNoCompletedEdit) {
+  Fixture f;
+  constexpr int kEdits = 300;
+  constexpr int kLength = 3 * kEdits;
+  constexpr int kKillAfter = 60;
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::close(fds[0]);
+    RunCrashChild(f.file, kLength, kEdits, fds[1]);
+  }
+  ::close(fds[1]);
+  int reported = 0;
+  for (int done = 0; reported < kKillAfter && ::read(fds[0], &done, sizeof(done)) == sizeof(done);) {
+    reported = done;
+  }
+  ::kill(child, SIGKILL);  // while it keeps editing
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ::close(fds[0]);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "child exited with " << WEXITSTATUS(status);
+  ASSERT_EQ(reported, kKillAfter);
+
+  const Recovery recovery = Recover(f.file);
+  // Some prefix of the edits, at least every one that was reported complete,
+  // each one whole or not at all.
+  int applied = 0;
+  while (applied < kEdits && recovery.track.At(3 * applied).IsAnnotated()) ++applied;
+  EXPECT_GE(applied, kKillAfter);
+  RecordProperty("edits_recovered", applied);
+  for (int frame = 0; frame < kLength; ++frame) {
+    const int k = frame / 3;
+    if (k < applied) {
+      ASSERT_TRUE(recovery.track.At(frame).box.has_value()) << "frame " << frame;
+      EXPECT_EQ(recovery.track.At(frame).box->x, k + 1) << "frame " << frame;
+    } else {
+      EXPECT_FALSE(recovery.track.At(frame).IsAnnotated()) << "frame " << frame;
+    }
+  }
+  // And a reopened session continues from there.
+  AnnotationSession session = AnnotationSession::Open(f.file, kLength);
+  EXPECT_EQ(session.track(), recovery.track);
+  EXPECT_EQ(session.IsDirty(), applied > 0);
+}
+
+}  // namespace
+}  // namespace rgbd::annotation
