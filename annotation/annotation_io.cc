@@ -1,12 +1,13 @@
 #include "annotation/annotation_io.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "tracking/data_error.h"
 #include "tracking/logging.h"
@@ -27,7 +28,9 @@ std::string FormatBox(const tracking::MaybeBox& box) {
   return tracking::JoinNumbers({box->x, box->y, box->w, box->h});
 }
 
-tracking::MaybeBox ParseBox(const std::string& text, const std::filesystem::path& file, int line) {
+tracking::MaybeBox ParseBox(const std::string& text,
+                            const std::filesystem::path& file,
+                            int line) {
   if (text == "none") return std::nullopt;
   const std::vector<double> xywh =
       tracking::ParseNumberRow(text, file, line, 4, 4, {"x", "y", "w", "h"});
@@ -46,7 +49,8 @@ std::map<std::string, std::string> SplitWords(const std::vector<std::string>& wo
       throw DataError(file.string(), line, "expected key=value, not \"" + word + "\"");
     }
     if (!values.emplace(word.substr(0, eq), word.substr(eq + 1)).second) {
-      throw DataError(file.string(), line, "key \"" + word.substr(0, eq) + "\" given twice");
+      throw DataError(
+          file.string(), line, "key \"" + word.substr(0, eq) + "\" given twice");
     }
   }
   return values;
@@ -57,7 +61,8 @@ const std::string& Required(const std::map<std::string, std::string>& values,
                             const std::filesystem::path& file,
                             int line) {
   const auto it = values.find(key);
-  if (it == values.end()) throw DataError(file.string(), line, "missing key \"" + key + "\"");
+  if (it == values.end())
+    throw DataError(file.string(), line, "missing key \"" + key + "\"");
   return it->second;
 }
 
@@ -77,11 +82,15 @@ int ParseHeaderInt(const tracking::NumberedLine& line,
                    const std::filesystem::path& file) {
   const std::vector<std::string> fields = tracking::SplitFields(line.text, ' ');
   if (fields.size() != 2 || fields[0] != keyword) {
-    throw DataError(file.string(), line.number, std::string("expected \"") + keyword + " <number>\"");
+    throw DataError(
+        file.string(), line.number, std::string("expected \"") + keyword + " <number>\"");
   }
   const double value = tracking::ParseNumber(fields[1], file, line.number, keyword);
-  if (!(value >= 0) || value != static_cast<int>(value)) {
-    throw DataError(file.string(), line.number, std::string(keyword) + " must be a whole number");
+  if (!(value >= 0 && value <= kMaxTrackLength) || value != std::floor(value)) {
+    throw DataError(file.string(),
+                    line.number,
+                    std::string(keyword) + " must be a whole number 0-" +
+                        std::to_string(kMaxTrackLength));
   }
   return static_cast<int>(value);
 }
@@ -100,7 +109,8 @@ std::vector<tracking::NumberedLine> DataLines(const std::string& text) {
 
 void CheckVersion(const tracking::NumberedLine& line, const std::filesystem::path& file) {
   if (line.text.rfind(kMagic, 0) != 0) {
-    throw DataError(file.string(), line.number, "not an rgbdtrack annotation (no \"rgbdann\" line)");
+    throw DataError(
+        file.string(), line.number, "not an rgbdtrack annotation (no \"rgbdann\" line)");
   }
   const int version = ParseHeaderInt(line, kMagic, file);
   if (version < 1 || version > kAnnotationFormatVersion) {
@@ -168,8 +178,8 @@ std::optional<Provenance> ParseProvenance(const std::string& token) {
 std::string FormatFrameFields(const FrameAnnotation& frame) {
   std::string text = std::string("visibility=") + ToToken(frame.visibility) +
                      " provenance=" + ToToken(frame.provenance) +
-                     " keyframe=" + (frame.keyframe ? "1" : "0") + " box=" + FormatBox(frame.box) +
-                     " confidence=";
+                     " keyframe=" + (frame.keyframe ? "1" : "0") +
+                     " box=" + FormatBox(frame.box) + " confidence=";
   text += frame.HasConfidence() ? tracking::FormatNumber(frame.confidence) : "none";
   return text;
 }
@@ -185,9 +195,11 @@ FrameAnnotation ParseFrameFields(const std::vector<std::string>& words,
   const std::string& keyframe = Required(values, "keyframe", file, line);
   const std::string& confidence = Required(values, "confidence", file, line);
   const auto parsed_visibility = ParseVisibility(visibility);
-  if (!parsed_visibility) throw DataError(file.string(), line, "unknown visibility \"" + visibility + "\"");
+  if (!parsed_visibility)
+    throw DataError(file.string(), line, "unknown visibility \"" + visibility + "\"");
   const auto parsed_provenance = ParseProvenance(provenance);
-  if (!parsed_provenance) throw DataError(file.string(), line, "unknown provenance \"" + provenance + "\"");
+  if (!parsed_provenance)
+    throw DataError(file.string(), line, "unknown provenance \"" + provenance + "\"");
   if (keyframe != "0" && keyframe != "1") {
     throw DataError(file.string(), line, "keyframe is 0 or 1, not \"" + keyframe + "\"");
   }
@@ -195,19 +207,22 @@ FrameAnnotation ParseFrameFields(const std::vector<std::string>& words,
   frame.provenance = *parsed_provenance;
   frame.keyframe = keyframe == "1";
   frame.box = ParseBox(Required(values, "box", file, line), file, line);
-  frame.confidence = confidence == "none" ? kNoConfidence
-                                          : tracking::ParseNumber(confidence, file, line, "confidence");
+  frame.confidence = confidence == "none"
+                         ? kNoConfidence
+                         : tracking::ParseNumber(confidence, file, line, "confidence");
   if (!frame.IsValid()) {
     throw DataError(file.string(),
                     line,
                     std::string("a ") + ToString(frame.visibility) +
-                        (frame.box ? " frame with a box that is not valid here" : " frame without a box"));
+                        (frame.box ? " frame with a box that is not valid here"
+                                   : " frame without a box"));
   }
   return frame;
 }
 
 std::string FormatAnnotation(const AnnotationTrack& track) {
-  std::string text = std::string(kMagic) + " " + std::to_string(kAnnotationFormatVersion) + "\n";
+  std::string text =
+      std::string(kMagic) + " " + std::to_string(kAnnotationFormatVersion) + "\n";
   text += "length " + std::to_string(track.Length()) + "\n";
   for (int i = 0; i < track.Length(); ++i) {
     text += std::to_string(i) + " " + FormatFrameFields(track.At(i)) + "\n";
@@ -215,30 +230,39 @@ std::string FormatAnnotation(const AnnotationTrack& track) {
   return text;
 }
 
-AnnotationTrack ParseAnnotation(const std::string& text, const std::filesystem::path& file) {
+AnnotationTrack ParseAnnotation(const std::string& text,
+                                const std::filesystem::path& file) {
   const std::vector<tracking::NumberedLine> lines = DataLines(text);
-  if (lines.empty()) throw DataError(file.string(), "empty file; expected an rgbdtrack annotation");
+  if (lines.empty())
+    throw DataError(file.string(), "empty file; expected an rgbdtrack annotation");
   CheckVersion(lines[0], file);
-  if (lines.size() < 2) throw DataError(file.string(), lines[0].number + 1, "missing \"length\" line");
+  if (lines.size() < 2)
+    throw DataError(file.string(), lines[0].number + 1, "missing \"length\" line");
   const int length = ParseHeaderInt(lines[1], "length", file);
+  const std::size_t frame_lines = lines.size() - 2;
+  if (frame_lines < static_cast<std::size_t>(length)) {
+    throw DataError(file.string(),
+                    "the file ends after " + std::to_string(frame_lines) + " of " +
+                        std::to_string(length) + " frames (truncated?)");
+  }
   AnnotationTrack track(length);
   std::size_t next = 2;
   for (int i = 0; i < length; ++i, ++next) {
-    if (next >= lines.size()) {
-      throw DataError(file.string(),
-                      "the file ends after " + std::to_string(i) + " of " + std::to_string(length) +
-                          " frames (truncated?)");
-    }
     const tracking::NumberedLine& line = lines[next];
     std::vector<std::string> words = tracking::SplitFields(line.text, ' ');
     if (words[0] != std::to_string(i)) {
-      throw DataError(file.string(), line.number, "expected frame " + std::to_string(i) + ", found \"" + words[0] + "\"");
+      throw DataError(
+          file.string(),
+          line.number,
+          "expected frame " + std::to_string(i) + ", found \"" + words[0] + "\"");
     }
     words.erase(words.begin());
     track.Set(i, ParseFrameFields(words, file, line.number));
   }
   if (next < lines.size()) {
-    throw DataError(file.string(), lines[next].number, "more frames than the length " + std::to_string(length));
+    throw DataError(file.string(),
+                    lines[next].number,
+                    "more frames than the length " + std::to_string(length));
   }
   return track;
 }
@@ -259,7 +283,8 @@ void SyncFolder(const std::filesystem::path& folder) {
   const std::filesystem::path dir = folder.empty() ? "." : folder;
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0 || ::fsync(fd) != 0) {
-    tracking::LogWarning("cannot flush folder " + dir.string() + ": " + std::strerror(errno));
+    tracking::LogWarning("cannot flush folder " + dir.string() + ": " +
+                         std::strerror(errno));
   }
   if (fd >= 0) ::close(fd);
 }

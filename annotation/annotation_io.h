@@ -13,11 +13,13 @@ namespace rgbd::annotation {
 // everything the annotator knows about every frame, so that saving and
 // reopening loses nothing. The benchmark formats (export.h) keep less.
 //
+// clang-format off
 //   rgbdann 1
 //   length 3
 //   0 visibility=visible provenance=manual keyframe=1 box=10,20,30,40 confidence=none
 //   1 visibility=partly_occluded provenance=unreviewed keyframe=0 box=11,20,29,40 confidence=0.82
 //   2 visibility=fully_occluded provenance=manual keyframe=0 box=none confidence=none
+// clang-format on
 //
 // Line 1 names the format and its version, line 2 the number of frames; then
 // one line per frame, in order, every frame listed (a short file is a
@@ -50,7 +52,8 @@ FrameAnnotation ParseFrameFields(const std::vector<std::string>& words,
 
 // The whole file as text, and back. `file` only names the source in errors.
 std::string FormatAnnotation(const AnnotationTrack& track);
-AnnotationTrack ParseAnnotation(const std::string& text, const std::filesystem::path& file);
+AnnotationTrack ParseAnnotation(const std::string& text,
+                                const std::filesystem::path& file);
 
 // Reads an annotation file; throws tracking::DataError naming the file and
 // line when it is missing, truncated or malformed.

@@ -13,13 +13,19 @@ namespace {
 using tracking::Box;
 
 Box Lerp(const Box& p, const Box& q, double t) {
-  return {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.w + t * (q.w - p.w), p.h + t * (q.h - p.h)};
+  return {p.x + t * (q.x - p.x),
+          p.y + t * (q.y - p.y),
+          p.w + t * (q.w - p.w),
+          p.h + t * (q.h - p.h)};
 }
 
-bool IsConfirmedBox(const FrameAnnotation& f) { return f.IsConfirmed() && f.box.has_value(); }
+bool IsConfirmedBox(const FrameAnnotation& f) {
+  return f.IsConfirmed() && f.box.has_value();
+}
 
 std::string RangeText(int first, int last) {
-  return first == last ? std::to_string(first) : std::to_string(first) + "-" + std::to_string(last);
+  return first == last ? std::to_string(first)
+                       : std::to_string(first) + "-" + std::to_string(last);
 }
 
 }  // namespace
@@ -41,9 +47,10 @@ AnnotationSession AnnotationSession::Open(const std::filesystem::path& file,
     recovered.track = AnnotationTrack(length);
   }
   if (length >= 0 && recovered.track.Length() != length) {
-    throw tracking::DataError(file.string(),
-                              "the annotation has " + std::to_string(recovered.track.Length()) +
-                                  " frames but the sequence has " + std::to_string(length));
+    throw tracking::DataError(
+        file.string(),
+        "the annotation has " + std::to_string(recovered.track.Length()) +
+            " frames but the sequence has " + std::to_string(length));
   }
   AnnotationSession session(recovered.track);
   session.file_ = file;
@@ -56,22 +63,26 @@ AnnotationSession AnnotationSession::Open(const std::filesystem::path& file,
 void AnnotationSession::CheckRange(int first, int last, const char* what) const {
   if (first < 0 || last >= Length() || first > last + 1) {
     throw std::out_of_range(std::string("AnnotationSession::") + what + ": frames " +
-                            RangeText(first, last) + " outside 0-" + std::to_string(Length() - 1));
+                            RangeText(first, last) + " outside 0-" +
+                            std::to_string(Length() - 1));
   }
 }
 
-bool AnnotationSession::Commit(const std::string& label, const std::vector<FrameState>& frames) {
+bool AnnotationSession::Commit(const std::string& label,
+                               const std::vector<FrameState>& frames) {
   Edit edit{label, {}};
   for (const FrameState& state : frames) {
     CheckRange(state.index, state.index, "edit");
     if (!state.annotation.IsValid()) {
-      throw std::invalid_argument("AnnotationSession: frame " + std::to_string(state.index) +
-                                  ": a " + ToString(state.annotation.visibility) + " " +
-                                  ToString(state.annotation.provenance) + " frame " +
-                                  (state.annotation.box ? "with an invalid box" : "without a box"));
+      throw std::invalid_argument(
+          "AnnotationSession: frame " + std::to_string(state.index) + ": a " +
+          ToString(state.annotation.visibility) + " " +
+          ToString(state.annotation.provenance) + " frame " +
+          (state.annotation.box ? "with an invalid box" : "without a box"));
     }
     const FrameAnnotation& before = track_.At(state.index);
-    if (before != state.annotation) edit.changes.push_back({state.index, before, state.annotation});
+    if (before != state.annotation)
+      edit.changes.push_back({state.index, before, state.annotation});
   }
   if (edit.changes.empty()) return false;
   Apply(edit, true, ChangeKind::kEdit);
@@ -138,11 +149,14 @@ int AnnotationSession::ApplyProposals(int first, const std::vector<Proposal>& pr
     frame.confidence = proposal.confidence;
     states.push_back({first + i, frame});
   }
-  if (!Commit("Tracker proposals " + RangeText(first, first + count - 1), states)) return 0;
+  if (!Commit("Tracker proposals " + RangeText(first, first + count - 1), states))
+    return 0;
   return static_cast<int>(history_.back().changes.size());
 }
 
-int AnnotationSession::AcceptProposals(int first, int last, std::optional<double> min_confidence) {
+int AnnotationSession::AcceptProposals(int first,
+                                       int last,
+                                       std::optional<double> min_confidence) {
   CheckRange(first, last, "AcceptProposals");
   std::vector<FrameState> states;
   for (int i = first; i <= last; ++i) {
@@ -157,7 +171,8 @@ int AnnotationSession::AcceptProposals(int first, int last, std::optional<double
 }
 
 std::string AnnotationSession::WhyNotInterpolate(int a, int b) const {
-  if (a < 0 || b >= Length() || a >= b) return "frames " + RangeText(a, b) + " are not a range a < b";
+  if (a < 0 || b >= Length() || a >= b)
+    return "frames " + RangeText(a, b) + " are not a range a < b";
   for (int end : {a, b}) {
     if (!IsConfirmedBox(track_.At(end))) {
       return "frame " + std::to_string(end) + " is not a confirmed frame with a box";
@@ -198,7 +213,8 @@ bool AnnotationSession::Interpolate(int a, int b, std::string* why_not) {
   std::string reason = WhyNotInterpolate(a, b);
   if (reason.empty() &&
       !Commit("Interpolate frames " + RangeText(a, b), InterpolatedFrames(a, b))) {
-    reason = "no frame between " + std::to_string(a) + " and " + std::to_string(b) + " to change";
+    reason = "no frame between " + std::to_string(a) + " and " + std::to_string(b) +
+             " to change";
   }
   if (why_not) *why_not = reason;
   return reason.empty();
@@ -218,11 +234,16 @@ bool AnnotationSession::Redo() {
   return true;
 }
 
-std::string AnnotationSession::UndoLabel() const { return CanUndo() ? history_[done_ - 1].label : ""; }
-std::string AnnotationSession::RedoLabel() const { return CanRedo() ? history_[done_].label : ""; }
+std::string AnnotationSession::UndoLabel() const {
+  return CanUndo() ? history_[done_ - 1].label : "";
+}
+std::string AnnotationSession::RedoLabel() const {
+  return CanRedo() ? history_[done_].label : "";
+}
 
 void AnnotationSession::Save() {
-  if (file_.empty()) throw std::logic_error("AnnotationSession::Save: the session has no file");
+  if (file_.empty())
+    throw std::logic_error("AnnotationSession::Save: the session has no file");
   WriteAnnotation(file_, track_);
   if (journal_) journal_->Discard();
   saved_at_ = done_;

@@ -83,7 +83,9 @@ class AnnotationSession {
   // Confirms the unreviewed proposals in [first, last] (provenance becomes
   // kAcceptedProposal); with `min_confidence`, only those with a confidence
   // of at least that. Returns the number of frames accepted.
-  int AcceptProposals(int first, int last, std::optional<double> min_confidence = std::nullopt);
+  int AcceptProposals(int first,
+                      int last,
+                      std::optional<double> min_confidence = std::nullopt);
   // Fills the frames between a and b (a < b) that are not confirmed with
   // boxes interpolated linearly between confirmed boxes: a, b and any
   // confirmed frame with a box in between (piecewise). Both ends must be
@@ -154,7 +156,9 @@ class AnnotationSession {
   void Apply(const Edit& edit, bool forward, ChangeKind kind);
   void Notify(int first, int last) const;
   void CheckRange(int first, int last, const char* what) const;
-  std::optional<int> Find(int from, int step, bool (*match)(const FrameAnnotation&)) const;
+  std::optional<int> Find(int from,
+                          int step,
+                          bool (*match)(const FrameAnnotation&)) const;
   std::vector<FrameState> InterpolatedFrames(int a, int b) const;
   std::string WhyNotInterpolate(int a, int b) const;
 

@@ -37,19 +37,22 @@ const char* ToString(Provenance provenance) {
 }
 
 bool operator==(const FrameAnnotation& a, const FrameAnnotation& b) {
-  const bool same_confidence =
-      a.confidence == b.confidence || (std::isnan(a.confidence) && std::isnan(b.confidence));
+  const bool same_confidence = a.confidence == b.confidence ||
+                               (std::isnan(a.confidence) && std::isnan(b.confidence));
   return a.box == b.box && a.visibility == b.visibility && a.provenance == b.provenance &&
          a.keyframe == b.keyframe && same_confidence;
 }
 
 AnnotationTrack::AnnotationTrack(int length) {
-  if (length < 0) throw std::invalid_argument("AnnotationTrack: negative length");
+  if (length < 0 || length > kMaxTrackLength) {
+    throw std::invalid_argument("AnnotationTrack: length " + std::to_string(length) +
+                                " outside 0-" + std::to_string(kMaxTrackLength));
+  }
   frames_.resize(static_cast<size_t>(length));
 }
 
-AnnotationTrack AnnotationTrack::FromGroundTruth(const std::vector<tracking::MaybeBox>& boxes,
-                                                 int length) {
+AnnotationTrack AnnotationTrack::FromGroundTruth(
+    const std::vector<tracking::MaybeBox>& boxes, int length) {
   AnnotationTrack track(length);
   const int n = std::min(length, static_cast<int>(boxes.size()));
   for (int i = 0; i < n; ++i) {
@@ -67,9 +70,9 @@ const FrameAnnotation& AnnotationTrack::At(int index) const {
 
 void AnnotationTrack::Set(int index, const FrameAnnotation& annotation) {
   if (!annotation.IsValid()) {
-    throw std::invalid_argument(std::string("AnnotationTrack::Set: a ") +
-                                ToString(annotation.visibility) + " frame " +
-                                (annotation.box ? "with an invalid box or a box" : "without a box"));
+    throw std::invalid_argument(
+        std::string("AnnotationTrack::Set: a ") + ToString(annotation.visibility) +
+        " frame " + (annotation.box ? "with an invalid box or a box" : "without a box"));
   }
   frames_.at(static_cast<size_t>(index)) = annotation;
 }
@@ -84,9 +87,10 @@ std::vector<tracking::MaybeBox> AnnotationTrack::Boxes() const {
 }
 
 int AnnotationTrack::CountAnnotated() const {
-  return static_cast<int>(std::count_if(frames_.begin(), frames_.end(), [](const auto& f) {
-    return f.provenance != Provenance::kNone;
-  }));
+  return static_cast<int>(
+      std::count_if(frames_.begin(), frames_.end(), [](const auto& f) {
+        return f.provenance != Provenance::kNone;
+      }));
 }
 
 }  // namespace rgbd::annotation

@@ -51,23 +51,34 @@ struct FrameAnnotation {
   bool IsAnnotated() const { return provenance != Provenance::kNone; }
 
   // A box exactly when the visibility says the target can be seen.
-  bool IsConsistent() const { return box.has_value() == HasBox(visibility) && (!box || box->IsValid()); }
+  bool IsConsistent() const {
+    return box.has_value() == HasBox(visibility) && (!box || box->IsValid());
+  }
   // What AnnotationTrack::Set accepts: a consistent annotation, or a frame
   // that is not annotated at all (and so has no box).
   bool IsValid() const { return IsAnnotated() ? IsConsistent() : !box.has_value(); }
   // Confirmed by a person: re-tracking never overwrites it.
   bool IsConfirmed() const {
-    return provenance == Provenance::kManual || provenance == Provenance::kAcceptedProposal;
+    return provenance == Provenance::kManual ||
+           provenance == Provenance::kAcceptedProposal;
   }
 };
 
 // Field by field; two missing confidences (NaN) are equal.
 bool operator==(const FrameAnnotation& a, const FrameAnnotation& b);
-inline bool operator!=(const FrameAnnotation& a, const FrameAnnotation& b) { return !(a == b); }
+inline bool operator!=(const FrameAnnotation& a, const FrameAnnotation& b) {
+  return !(a == b);
+}
+
+// The most frames a track may have (over 3 days at 30 fps): readers refuse
+// longer ones before allocating them.
+inline constexpr int kMaxTrackLength = 10'000'000;
 
 // The annotation of one target over a whole sequence, one entry per frame.
 class AnnotationTrack {
  public:
+  // `length` frames, none annotated. Throws std::invalid_argument for a
+  // length outside [0, kMaxTrackLength].
   explicit AnnotationTrack(int length);
 
   // Ground truth read from a file: a box is a visible, manual frame; a

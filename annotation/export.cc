@@ -21,7 +21,8 @@ using tracking::Box;
 using tracking::DataError;
 using tracking::MaybeBox;
 
-constexpr const char* kCsvHeader = "frame,x,y,w,h,visibility,provenance,keyframe,confidence";
+constexpr const char* kCsvHeader =
+    "frame,x,y,w,h,visibility,provenance,keyframe,confidence";
 constexpr const char* kVotFull = "full-occlusion.tag";
 constexpr const char* kVotPartial = "partial-occlusion.tag";
 constexpr const char* kVotOut = "out-of-frame.tag";
@@ -41,7 +42,8 @@ std::string SequenceName(const path& dir, const std::string& name) {
 
 // The frame as exported: unconfirmed frames are "not annotated" when only
 // confirmed ones are wanted.
-std::vector<FrameAnnotation> ExportedFrames(const AnnotationTrack& track, const ExportOptions& options) {
+std::vector<FrameAnnotation> ExportedFrames(const AnnotationTrack& track,
+                                            const ExportOptions& options) {
   std::vector<FrameAnnotation> frames = track.Frames();
   for (FrameAnnotation& frame : frames) {
     if (options.confirmed_only && !frame.IsConfirmed()) frame = FrameAnnotation{};
@@ -96,7 +98,9 @@ std::string XywhLines(const std::vector<MaybeBox>& boxes, const char* absent) {
 }
 
 // A frame read from a benchmark file: manual, with or without a box.
-FrameAnnotation ImportedFrame(const MaybeBox& box, Visibility with_box, Visibility without_box) {
+FrameAnnotation ImportedFrame(const MaybeBox& box,
+                              Visibility with_box,
+                              Visibility without_box) {
   FrameAnnotation frame;
   frame.box = box;
   frame.visibility = box ? with_box : without_box;
@@ -106,16 +110,22 @@ FrameAnnotation ImportedFrame(const MaybeBox& box, Visibility with_box, Visibili
 
 void RequireArea(const MaybeBox& box, const path& file, int line) {
   if (box && !box->IsValid()) {
-    throw DataError(file.string(), line, "a box needs a positive width and height: " + tracking::ToString(box));
+    throw DataError(
+        file.string(),
+        line,
+        "a box needs a positive width and height: " + tracking::ToString(box));
   }
 }
 
 // Pads or cuts `frames` to the length asked for.
-AnnotationTrack ToTrack(const std::vector<FrameAnnotation>& frames, int length, const path& file) {
+AnnotationTrack ToTrack(const std::vector<FrameAnnotation>& frames,
+                        int length,
+                        const path& file) {
   const int n = static_cast<int>(frames.size());
   if (length < 0) length = n;
   if (n > length) {
-    tracking::LogWarning(file.string() + ": " + std::to_string(n) + " frames of ground truth for a sequence of " +
+    tracking::LogWarning(file.string() + ": " + std::to_string(n) +
+                         " frames of ground truth for a sequence of " +
                          std::to_string(length) + "; the rest is ignored");
   }
   AnnotationTrack track(length);
@@ -129,9 +139,11 @@ std::vector<MaybeBox> ReadXywhRows(const path& file, bool zero_is_absent) {
   std::vector<MaybeBox> boxes;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int line = static_cast<int>(i + 1);
-    const std::vector<double> v = tracking::ParseNumberRow(lines[i], file, line, 4, 4, {"x", "y", "w", "h"});
+    const std::vector<double> v =
+        tracking::ParseNumberRow(lines[i], file, line, 4, 4, {"x", "y", "w", "h"});
     const bool zero = v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0;
-    boxes.push_back(zero_is_absent && zero ? std::nullopt : tracking::BoxFromXywh(v.data(), file, line));
+    boxes.push_back(zero_is_absent && zero ? std::nullopt
+                                           : tracking::BoxFromXywh(v.data(), file, line));
     RequireArea(boxes.back(), file, line);
   }
   return boxes;
@@ -145,13 +157,16 @@ std::vector<int> ReadLabels(const path& file, bool comma_line, int max_value) {
   const std::vector<std::string> lines = tracking::ReadFrameLines(file);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int line = static_cast<int>(i + 1);
-    const std::vector<std::string> fields =
-        comma_line ? tracking::SplitFields(lines[i], ',') : std::vector<std::string>{lines[i]};
+    const std::vector<std::string> fields = comma_line
+                                                ? tracking::SplitFields(lines[i], ',')
+                                                : std::vector<std::string>{lines[i]};
     for (const std::string& field : fields) {
       const double value = tracking::ParseNumber(field, file, line, "label");
       if (!(value >= 0 && value <= max_value) || value != std::floor(value)) {
-        throw DataError(file.string(), line, "a label here is a whole number 0-" + std::to_string(max_value) +
-                                                 ", not " + field);
+        throw DataError(file.string(),
+                        line,
+                        "a label here is a whole number 0-" + std::to_string(max_value) +
+                            ", not " + field);
       }
       labels.push_back(static_cast<int>(value));
     }
@@ -165,14 +180,16 @@ int LabelAt(const std::vector<int>& labels, std::size_t i, int missing = 0) {
 
 void WarnOnLengthMismatch(const path& file, std::size_t labels, std::size_t frames) {
   if (labels != 0 && labels != frames) {
-    tracking::LogWarning(file.string() + ": " + std::to_string(labels) + " values for " + std::to_string(frames) +
-                         " frames of ground truth");
+    tracking::LogWarning(file.string() + ": " + std::to_string(labels) + " values for " +
+                         std::to_string(frames) + " frames of ground truth");
   }
 }
 
 // ---------- formats ----------
 
-std::vector<path> ExportPtb(const std::vector<FrameAnnotation>& frames, const path& dir, const std::string& name) {
+std::vector<path> ExportPtb(const std::vector<FrameAnnotation>& frames,
+                            const path& dir,
+                            const std::string& name) {
   const path file = dir / (name + ".txt");
   tracking::WritePtbGroundTruth(file, Boxes(frames));
   return {file};
@@ -184,19 +201,23 @@ AnnotationTrack ImportPtb(const path& dir, const ImportOptions& options) {
   std::vector<FrameAnnotation> frames;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     RequireArea(boxes[i], file, static_cast<int>(i + 1));
-    frames.push_back(ImportedFrame(boxes[i], Visibility::kVisible, Visibility::kFullyOccluded));
+    frames.push_back(
+        ImportedFrame(boxes[i], Visibility::kVisible, Visibility::kFullyOccluded));
   }
   return ToTrack(frames, options.length, file);
 }
 
 std::vector<path> ExportVot(const std::vector<FrameAnnotation>& frames, const path& dir) {
   tracking::WriteVotGroundTruth(dir / "groundtruth.txt", Boxes(frames));
-  const std::pair<const char*, Visibility> tags[] = {{kVotFull, Visibility::kFullyOccluded},
-                                                     {kVotPartial, Visibility::kPartlyOccluded},
-                                                     {kVotOut, Visibility::kOutOfView}};
+  const std::pair<const char*, Visibility> tags[] = {
+      {kVotFull, Visibility::kFullyOccluded},
+      {kVotPartial, Visibility::kPartlyOccluded},
+      {kVotOut, Visibility::kOutOfView}};
   std::vector<path> files = {dir / "groundtruth.txt"};
   for (const auto& [tag, visibility] : tags) {
-    const auto flags = Flags(frames, [v = visibility](const FrameAnnotation& f) { return IsVisibility(f, v); });
+    const auto flags = Flags(frames, [v = visibility](const FrameAnnotation& f) {
+      return IsVisibility(f, v);
+    });
     tracking::WriteFileAtomically(dir / tag, PerLine(flags));
     files.push_back(dir / tag);
   }
@@ -213,18 +234,24 @@ AnnotationTrack ImportVot(const path& dir, const ImportOptions& options) {
   std::vector<FrameAnnotation> frames;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     RequireArea(boxes[i], file, static_cast<int>(i + 1));
-    frames.push_back(ImportedFrame(boxes[i],
-                                   LabelAt(partial, i) ? Visibility::kPartlyOccluded : Visibility::kVisible,
-                                   LabelAt(out, i) ? Visibility::kOutOfView : Visibility::kFullyOccluded));
+    frames.push_back(ImportedFrame(
+        boxes[i],
+        LabelAt(partial, i) ? Visibility::kPartlyOccluded : Visibility::kVisible,
+        LabelAt(out, i) ? Visibility::kOutOfView : Visibility::kFullyOccluded));
   }
   return ToTrack(frames, options.length, file);
 }
 
-std::vector<path> ExportLasot(const std::vector<FrameAnnotation>& frames, const path& dir) {
+std::vector<path> ExportLasot(const std::vector<FrameAnnotation>& frames,
+                              const path& dir) {
   const path gt = dir / "groundtruth.txt";
   tracking::WriteFileAtomically(gt, XywhLines(Boxes(frames), "0,0,0,0"));
-  const auto full = Flags(frames, [](const FrameAnnotation& f) { return IsVisibility(f, Visibility::kFullyOccluded); });
-  const auto out = Flags(frames, [](const FrameAnnotation& f) { return IsVisibility(f, Visibility::kOutOfView); });
+  const auto full = Flags(frames, [](const FrameAnnotation& f) {
+    return IsVisibility(f, Visibility::kFullyOccluded);
+  });
+  const auto out = Flags(frames, [](const FrameAnnotation& f) {
+    return IsVisibility(f, Visibility::kOutOfView);
+  });
   tracking::WriteFileAtomically(dir / kLasotFull, JoinInts(full, ',') + "\n");
   tracking::WriteFileAtomically(dir / kLasotOut, JoinInts(out, ',') + "\n");
   return {gt, dir / kLasotFull, dir / kLasotOut};
@@ -237,9 +264,10 @@ AnnotationTrack ImportLasot(const path& dir, const ImportOptions& options) {
   WarnOnLengthMismatch(dir / kLasotOut, out.size(), boxes.size());
   std::vector<FrameAnnotation> frames;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    frames.push_back(ImportedFrame(boxes[i],
-                                   Visibility::kVisible,
-                                   LabelAt(out, i) ? Visibility::kOutOfView : Visibility::kFullyOccluded));
+    frames.push_back(ImportedFrame(
+        boxes[i],
+        Visibility::kVisible,
+        LabelAt(out, i) ? Visibility::kOutOfView : Visibility::kFullyOccluded));
   }
   return ToTrack(frames, options.length, file);
 }
@@ -249,7 +277,8 @@ int GotCover(const FrameAnnotation& frame) {
   return frame.visibility == Visibility::kPartlyOccluded ? kGotPartlyOccludedCover : 8;
 }
 
-std::vector<path> ExportGot10k(const std::vector<FrameAnnotation>& frames, const path& dir) {
+std::vector<path> ExportGot10k(const std::vector<FrameAnnotation>& frames,
+                               const path& dir) {
   const path gt = dir / "groundtruth.txt";
   tracking::WriteFileAtomically(gt, XywhLines(Boxes(frames), "NaN,NaN,NaN,NaN"));
   std::vector<int> absence, cover;
@@ -273,7 +302,8 @@ AnnotationTrack ImportGot10k(const path& dir, const ImportOptions& options) {
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     // The absence label wins over a box (GOT-10k may keep one on absent frames).
     const MaybeBox box = LabelAt(absence, i) ? std::nullopt : boxes[i];
-    const Visibility with_box = LabelAt(cover, i, 8) < 8 ? Visibility::kPartlyOccluded : Visibility::kVisible;
+    const Visibility with_box =
+        LabelAt(cover, i, 8) < 8 ? Visibility::kPartlyOccluded : Visibility::kVisible;
     frames.push_back(ImportedFrame(box, with_box, Visibility::kFullyOccluded));
   }
   return ToTrack(frames, options.length, file);
@@ -281,21 +311,32 @@ AnnotationTrack ImportGot10k(const path& dir, const ImportOptions& options) {
 
 path MotFile(const path& dir) { return dir / "gt" / "gt.txt"; }
 
-std::vector<path> ExportMot(const std::vector<FrameAnnotation>& frames, const path& dir, const ExportOptions& options) {
+std::vector<path> ExportMot(const std::vector<FrameAnnotation>& frames,
+                            const path& dir,
+                            const ExportOptions& options) {
   std::string text;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const MaybeBox box = ExportedBox(frames[i]);
     if (!box) continue;
     tracking::RequireFiniteBox(*box, "ExportGroundTruth");
-    const double visibility =
-        frames[i].visibility == Visibility::kPartlyOccluded ? kMotPartlyOccludedVisibility : 1.0;
-    text += tracking::JoinNumbers({static_cast<double>(i + 1), static_cast<double>(options.mot_id), box->x, box->y,
-                                   box->w, box->h, 1.0, static_cast<double>(options.mot_class), visibility}) +
+    const double visibility = frames[i].visibility == Visibility::kPartlyOccluded
+                                  ? kMotPartlyOccludedVisibility
+                                  : 1.0;
+    text += tracking::JoinNumbers({static_cast<double>(i + 1),
+                                   static_cast<double>(options.mot_id),
+                                   box->x,
+                                   box->y,
+                                   box->w,
+                                   box->h,
+                                   1.0,
+                                   static_cast<double>(options.mot_class),
+                                   visibility}) +
             "\n";
   }
   std::error_code ec;
   std::filesystem::create_directories(dir / "gt", ec);
-  if (ec) throw DataError((dir / "gt").string(), "cannot create the folder: " + ec.message());
+  if (ec)
+    throw DataError((dir / "gt").string(), "cannot create the folder: " + ec.message());
   tracking::WriteFileAtomically(MotFile(dir), text);
   return {MotFile(dir)};
 }
@@ -307,12 +348,23 @@ std::map<int, FrameAnnotation> ReadMotRows(const path& file, int wanted_id) {
   int only_id = -1;
   for (const tracking::NumberedLine& line : lines) {
     const std::vector<double> v = tracking::ParseNumberRow(
-        line.text, file, line.number, 6, 10, {"frame", "id", "x", "y", "w", "h", "conf", "class", "visibility"});
-    if (v[0] < 1 || v[0] != std::floor(v[0])) throw DataError(file.string(), line.number, "frames count from 1");
+        line.text,
+        file,
+        line.number,
+        6,
+        10,
+        {"frame", "id", "x", "y", "w", "h", "conf", "class", "visibility"});
+    if (!(v[0] >= 1 && v[0] <= kMaxTrackLength) || v[0] != std::floor(v[0])) {
+      throw DataError(file.string(), line.number, "frames are whole numbers from 1");
+    }
+    if (!(std::fabs(v[1]) < 1e9) || v[1] != std::floor(v[1])) {
+      throw DataError(file.string(), line.number, "the id is a whole number");
+    }
     const int id = static_cast<int>(v[1]);
     if (wanted_id >= 0 && id != wanted_id) continue;
     if (wanted_id < 0 && only_id >= 0 && id != only_id) {
-      throw DataError(file.string(), line.number, "more than one object id; say which one to read");
+      throw DataError(
+          file.string(), line.number, "more than one object id; say which one to read");
     }
     only_id = id;
     const MaybeBox box = tracking::BoxFromXywh(&v[2], file, line.number);
@@ -320,9 +372,13 @@ std::map<int, FrameAnnotation> ReadMotRows(const path& file, int wanted_id) {
     if (!box) throw DataError(file.string(), line.number, "a MOT row needs a box");
     const bool partly = v.size() >= 9 && v[8] >= 0 && v[8] < 1.0;
     FrameAnnotation frame =
-        ImportedFrame(box, partly ? Visibility::kPartlyOccluded : Visibility::kVisible, Visibility::kFullyOccluded);
+        ImportedFrame(box,
+                      partly ? Visibility::kPartlyOccluded : Visibility::kVisible,
+                      Visibility::kFullyOccluded);
     if (!rows.emplace(static_cast<int>(v[0]), frame).second) {
-      throw DataError(file.string(), line.number, "frame " + tracking::FormatNumber(v[0]) + " given twice");
+      throw DataError(file.string(),
+                      line.number,
+                      "frame " + tracking::FormatNumber(v[0]) + " given twice");
     }
   }
   return rows;
@@ -334,43 +390,56 @@ AnnotationTrack ImportMot(const path& dir, const ImportOptions& options) {
   const int last = rows.empty() ? 0 : rows.rbegin()->first;
   // Frames without a row are absent, up to the end of the sequence.
   const int count = std::max(last, options.length);
-  std::vector<FrameAnnotation> frames(static_cast<std::size_t>(count),
-                                      ImportedFrame(std::nullopt, Visibility::kVisible, Visibility::kFullyOccluded));
+  std::vector<FrameAnnotation> frames(
+      static_cast<std::size_t>(count),
+      ImportedFrame(std::nullopt, Visibility::kVisible, Visibility::kFullyOccluded));
   for (const auto& [frame, annotation] : rows) frames[frame - 1] = annotation;
   return ToTrack(frames, options.length, file);
 }
 
-std::vector<path> ExportCsv(const std::vector<FrameAnnotation>& frames, const path& dir, const std::string& name) {
+std::vector<path> ExportCsv(const std::vector<FrameAnnotation>& frames,
+                            const path& dir,
+                            const std::string& name) {
   std::string text = std::string(kCsvHeader) + "\n";
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const FrameAnnotation& f = frames[i];
     const Box box = f.box.value_or(Box{NAN, NAN, NAN, NAN});
-    text += std::to_string(i) + "," + tracking::JoinNumbers({box.x, box.y, box.w, box.h}) + "," +
-            ToToken(f.visibility) + "," + ToToken(f.provenance) + "," + (f.keyframe ? "1" : "0") + "," +
-            tracking::FormatNumber(f.confidence) + "\n";
+    text += std::to_string(i) + "," +
+            tracking::JoinNumbers({box.x, box.y, box.w, box.h}) + "," +
+            ToToken(f.visibility) + "," + ToToken(f.provenance) + "," +
+            (f.keyframe ? "1" : "0") + "," + tracking::FormatNumber(f.confidence) + "\n";
   }
   const path file = dir / (name + ".csv");
   tracking::WriteFileAtomically(file, text);
   return {file};
 }
 
-FrameAnnotation ParseCsvRow(const std::vector<std::string>& fields, const path& file, int line) {
+FrameAnnotation ParseCsvRow(const std::vector<std::string>& fields,
+                            const path& file,
+                            int line) {
   FrameAnnotation frame;
   double xywh[4];
-  for (int k = 0; k < 4; ++k) xywh[k] = tracking::ParseNumber(fields[1 + k], file, line, "box");
+  for (int k = 0; k < 4; ++k)
+    xywh[k] = tracking::ParseNumber(fields[1 + k], file, line, "box");
   frame.box = tracking::BoxFromXywh(xywh, file, line);
   const auto visibility = ParseVisibility(fields[5]);
   const auto provenance = ParseProvenance(fields[6]);
-  if (!visibility) throw DataError(file.string(), line, "unknown visibility \"" + fields[5] + "\"");
-  if (!provenance) throw DataError(file.string(), line, "unknown provenance \"" + fields[6] + "\"");
-  if (fields[7] != "0" && fields[7] != "1") throw DataError(file.string(), line, "keyframe is 0 or 1");
+  if (!visibility)
+    throw DataError(file.string(), line, "unknown visibility \"" + fields[5] + "\"");
+  if (!provenance)
+    throw DataError(file.string(), line, "unknown provenance \"" + fields[6] + "\"");
+  if (fields[7] != "0" && fields[7] != "1")
+    throw DataError(file.string(), line, "keyframe is 0 or 1");
   frame.visibility = *visibility;
   frame.provenance = *provenance;
   frame.keyframe = fields[7] == "1";
   frame.confidence = tracking::ParseNumber(fields[8], file, line, "confidence");
   if (!frame.IsValid()) {
-    throw DataError(file.string(), line, std::string("a ") + ToString(frame.visibility) + " frame " +
-                                             (frame.box ? "with a box that is not valid here" : "without a box"));
+    throw DataError(
+        file.string(),
+        line,
+        std::string("a ") + ToString(frame.visibility) + " frame " +
+            (frame.box ? "with a box that is not valid here" : "without a box"));
   }
   return frame;
 }
@@ -385,9 +454,14 @@ AnnotationTrack ImportCsv(const path& dir, const ImportOptions& options) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const int line = static_cast<int>(i + 1);
     const std::vector<std::string> fields = tracking::SplitFields(lines[i], ',');
-    if (fields.size() != 9) throw DataError(file.string(), line, "expected 9 fields, found " + std::to_string(fields.size()));
+    if (fields.size() != 9)
+      throw DataError(file.string(),
+                      line,
+                      "expected 9 fields, found " + std::to_string(fields.size()));
     if (fields[0] != std::to_string(i - 1)) {
-      throw DataError(file.string(), line, "expected frame " + std::to_string(i - 1) + ", found " + fields[0]);
+      throw DataError(file.string(),
+                      line,
+                      "expected frame " + std::to_string(i - 1) + ", found " + fields[0]);
     }
     frames.push_back(ParseCsvRow(fields, file, line));
   }
@@ -425,14 +499,18 @@ std::vector<GroundTruthFormat> AllGroundTruthFormats() {
 
 std::optional<GroundTruthFormat> ParseGroundTruthFormat(const std::string& name) {
   std::string lower = tracking::Trim(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) {
+    return std::tolower(c);
+  });
   for (GroundTruthFormat format : AllGroundTruthFormats()) {
     if (lower == ToString(format)) return format;
   }
   return std::nullopt;
 }
 
-std::vector<path> GroundTruthFiles(GroundTruthFormat format, const path& dir, const std::string& sequence_name) {
+std::vector<path> GroundTruthFiles(GroundTruthFormat format,
+                                   const path& dir,
+                                   const std::string& sequence_name) {
   const std::string name = SequenceName(dir, sequence_name);
   switch (format) {
     case GroundTruthFormat::kPtb:
@@ -455,7 +533,8 @@ std::vector<path> ExportGroundTruth(const AnnotationTrack& track,
                                     GroundTruthFormat format,
                                     const path& dir,
                                     const ExportOptions& options) {
-  if (!options.Check()) throw std::invalid_argument("ExportGroundTruth: negative MOT id or class");
+  if (!options.Check())
+    throw std::invalid_argument("ExportGroundTruth: negative MOT id or class");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw DataError(dir.string(), "cannot create the folder: " + ec.message());
@@ -478,8 +557,11 @@ std::vector<path> ExportGroundTruth(const AnnotationTrack& track,
   return {};
 }
 
-AnnotationTrack ImportGroundTruth(GroundTruthFormat format, const path& dir, const ImportOptions& options) {
-  if (!options.Check()) throw std::invalid_argument("ImportGroundTruth: length or MOT id below -1");
+AnnotationTrack ImportGroundTruth(GroundTruthFormat format,
+                                  const path& dir,
+                                  const ImportOptions& options) {
+  if (!options.Check())
+    throw std::invalid_argument("ImportGroundTruth: length or MOT id below -1");
   switch (format) {
     case GroundTruthFormat::kPtb:
       return ImportPtb(dir, options);

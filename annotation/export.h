@@ -73,9 +73,10 @@ struct ImportOptions {
 };
 
 // The files Export writes for `format` into `dir`.
-std::vector<std::filesystem::path> GroundTruthFiles(GroundTruthFormat format,
-                                                    const std::filesystem::path& dir,
-                                                    const std::string& sequence_name = "");
+std::vector<std::filesystem::path> GroundTruthFiles(
+    GroundTruthFormat format,
+    const std::filesystem::path& dir,
+    const std::string& sequence_name = "");
 
 // Writes the track's current state in `format` into `dir` (created when
 // missing), each file atomically. A frame without a box is written as the

@@ -1,16 +1,17 @@
 #include "annotation/journal.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "annotation/annotation_io.h"
 #include "tracking/data_error.h"
@@ -30,7 +31,8 @@ uint32_t Crc32(const std::string& text) {
   uint32_t crc = 0xFFFFFFFFu;
   for (const unsigned char c : text) {
     crc ^= c;
-    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    for (int bit = 0; bit < 8; ++bit)
+      crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
   }
   return ~crc;
 }
@@ -68,7 +70,8 @@ class JournalParser {
   // Parses the line's text (without "\n"); throws DataError for a bad line.
   // Returns true when the line closed an entry (or was the header).
   bool ParseLine(const std::string& line, int number) {
-    const std::vector<std::string> words = tracking::SplitFields(CheckCrc(line, number), ' ');
+    const std::vector<std::string> words =
+        tracking::SplitFields(CheckCrc(line, number), ' ');
     if (parsed_.length < 0) return ParseHeader(words, number);
     if (words.size() < 3) Fail(number, "expected \"<sequence> set|end ...\"");
     const int64_t sequence = ParseInteger(words[0], number, "sequence number");
@@ -93,7 +96,8 @@ class JournalParser {
 
   std::string CheckCrc(const std::string& line, int number) const {
     const std::size_t at = line.rfind(kCrcKey);
-    if (at == std::string::npos) Fail(number, "no checksum (crc=) at the end of the line");
+    if (at == std::string::npos)
+      Fail(number, "no checksum (crc=) at the end of the line");
     const std::string body = line.substr(0, at);
     if (WithCrc(body) != line + "\n") Fail(number, "checksum mismatch (damaged line)");
     return body;
@@ -101,7 +105,8 @@ class JournalParser {
 
   int64_t ParseInteger(const std::string& text, int number, const char* what) const {
     const double value = tracking::ParseNumber(text, file_, number, what);
-    if (!(value >= 0) || value != static_cast<double>(static_cast<int64_t>(value))) {
+    // Whole numbers up to 2^53 are exact in a double.
+    if (!(value >= 0 && value <= 9007199254740992.0) || value != std::floor(value)) {
       Fail(number, std::string(what) + " must be a whole number, not " + text);
     }
     return static_cast<int64_t>(value);
@@ -114,7 +119,10 @@ class JournalParser {
     if (words[1] != std::to_string(kJournalVersion)) {
       Fail(number, "journal version " + words[1] + " is not supported");
     }
-    parsed_.length = static_cast<int>(ParseInteger(words[2].substr(7), number, "length"));
+    const int64_t length = ParseInteger(words[2].substr(7), number, "length");
+    if (length > kMaxTrackLength)
+      Fail(number, "length " + words[2].substr(7) + " is too large");
+    parsed_.length = static_cast<int>(length);
     return true;
   }
 
@@ -122,7 +130,8 @@ class JournalParser {
     FrameState state;
     const int64_t index = ParseInteger(words[2], number, "frame index");
     if (index >= parsed_.length) {
-      Fail(number, "frame " + words[2] + " is past the length " + std::to_string(parsed_.length));
+      Fail(number,
+           "frame " + words[2] + " is past the length " + std::to_string(parsed_.length));
     }
     state.index = static_cast<int>(index);
     state.annotation = ParseFrameFields({words.begin() + 3, words.end()}, file_, number);
@@ -173,13 +182,14 @@ ParsedJournal ParseJournal(const std::string& text, const std::filesystem::path&
       }
     } catch (const DataError& error) {
       if (!last) throw;
-      parser.parsed().warnings.push_back(error.what() + std::string("; last line dropped"));
+      parser.parsed().warnings.push_back(error.what() +
+                                         std::string("; last line dropped"));
     }
     begin = newline + 1;
   }
   if (parser.HasPendingEntry()) {
-    parser.parsed().warnings.push_back(file.string() +
-                                       ": the last change was not complete and is dropped");
+    parser.parsed().warnings.push_back(
+        file.string() + ": the last change was not complete and is dropped");
   }
   return std::move(parser.parsed());
 }
@@ -229,17 +239,19 @@ Journal::Journal(const std::filesystem::path& annotation_file, int length)
   if (parsed.length >= 0 && parsed.length != length) {
     throw DataError(path_.string(),
                     1,
-                    "the journal is for " + std::to_string(parsed.length) + " frames, not " +
-                        std::to_string(length));
+                    "the journal is for " + std::to_string(parsed.length) +
+                        " frames, not " + std::to_string(length));
   }
   last_sequence_ = parsed.last_sequence;
   std::error_code ec;
-  if (parsed.committed_bytes == 0) {
+  if (parsed.entries.empty()) {
     std::filesystem::remove(path_, ec);
   } else if (parsed.committed_bytes < text.size()) {
     std::filesystem::resize_file(path_, parsed.committed_bytes, ec);
   }
-  if (ec) throw DataError(path_.string(), "cannot cut off the incomplete last change: " + ec.message());
+  if (ec)
+    throw DataError(path_.string(),
+                    "cannot cut off the incomplete last change: " + ec.message());
 }
 
 Journal::~Journal() {
@@ -250,8 +262,9 @@ void Journal::OpenForAppend() {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw DataError(path_.string(), "cannot open the journal: " + ErrnoText());
   if (FileSize(fd_) == 0) {
-    const std::string header = WithCrc(std::string(kMagic) + " " + std::to_string(kJournalVersion) +
-                                       " length=" + std::to_string(length_));
+    const std::string header =
+        WithCrc(std::string(kMagic) + " " + std::to_string(kJournalVersion) +
+                " length=" + std::to_string(length_));
     if (!WriteAll(fd_, header) || ::fsync(fd_) != 0) {
       const std::string error = ErrnoText();
       ::close(fd_);
@@ -276,7 +289,8 @@ void Journal::Append(ChangeKind kind, const std::vector<FrameState>& states) {
     text += WithCrc(prefix + "set " + std::to_string(state.index) + " " +
                     FormatFrameFields(state.annotation));
   }
-  text += WithCrc(prefix + "end " + ToToken(kind) + " frames=" + std::to_string(states.size()));
+  text += WithCrc(prefix + "end " + ToToken(kind) +
+                  " frames=" + std::to_string(states.size()));
 
   if (fd_ < 0) OpenForAppend();
   const off_t size_before = FileSize(fd_);
@@ -284,7 +298,8 @@ void Journal::Append(ChangeKind kind, const std::vector<FrameState>& states) {
     const std::string error = ErrnoText();
     // Take back a partial entry so that later entries stay readable.
     if (size_before >= 0 && ::ftruncate(fd_, size_before) != 0) {
-      tracking::LogWarning(path_.string() + ": cannot take back a failed write: " + ErrnoText());
+      tracking::LogWarning(path_.string() +
+                           ": cannot take back a failed write: " + ErrnoText());
     }
     throw DataError(path_.string(), "cannot write the journal: " + error);
   }
@@ -304,12 +319,30 @@ bool HasJournal(const std::filesystem::path& annotation_file) {
   return tracking::IsFile(Journal::PathFor(annotation_file));
 }
 
+std::optional<std::filesystem::path> SetJournalAside(
+    const std::filesystem::path& annotation_file) {
+  const std::filesystem::path journal = Journal::PathFor(annotation_file);
+  if (!tracking::IsFile(journal)) return std::nullopt;
+  std::filesystem::path aside = journal;
+  aside += ".set-aside";
+  for (int n = 2; std::filesystem::exists(aside); ++n) {
+    aside = journal;
+    aside += ".set-aside." + std::to_string(n);
+  }
+  std::error_code ec;
+  std::filesystem::rename(journal, aside, ec);
+  if (ec) throw DataError(journal.string(), "cannot rename the journal: " + ec.message());
+  SyncFolder(journal.parent_path());
+  return aside;
+}
+
 Recovery Recover(const std::filesystem::path& annotation_file) {
   const std::filesystem::path journal = Journal::PathFor(annotation_file);
   const bool saved = tracking::IsFile(annotation_file);
   Recovery recovery;
   if (!tracking::IsFile(journal)) {
-    if (!saved) throw DataError(annotation_file.string(), "no annotation file and no journal");
+    if (!saved)
+      throw DataError(annotation_file.string(), "no annotation file and no journal");
     recovery.track = ReadAnnotation(annotation_file);
     return recovery;
   }
@@ -320,17 +353,20 @@ Recovery Recover(const std::filesystem::path& annotation_file) {
   } else if (parsed.length >= 0) {
     recovery.track = AnnotationTrack(parsed.length);
   } else {
-    throw DataError(journal.string(), 1, "the journal has no header and there is no saved annotation");
+    throw DataError(journal.string(),
+                    1,
+                    "the journal has no header and there is no saved annotation");
   }
   if (parsed.length >= 0 && parsed.length != recovery.track.Length()) {
     throw DataError(journal.string(),
                     1,
-                    "the journal is for " + std::to_string(parsed.length) + " frames but " +
-                        annotation_file.string() + " has " +
+                    "the journal is for " + std::to_string(parsed.length) +
+                        " frames but " + annotation_file.string() + " has " +
                         std::to_string(recovery.track.Length()));
   }
   for (const std::vector<FrameState>& entry : parsed.entries) {
-    for (const FrameState& state : entry) recovery.track.Set(state.index, state.annotation);
+    for (const FrameState& state : entry)
+      recovery.track.Set(state.index, state.annotation);
     recovery.frames_replayed += static_cast<int>(entry.size());
   }
   recovery.entries_replayed = static_cast<int>(parsed.entries.size());

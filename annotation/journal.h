@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,12 @@ namespace rgbd::annotation {
 //
 // Format (text, one line per changed frame, then one line closing the entry):
 //
+// clang-format off
 //   rgbdann-journal 1 length=281 crc=1c291ca3
 //   7 set 12 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none crc=...
 //   7 set 13 visibility=fully_occluded provenance=manual keyframe=0 box=none confidence=none crc=...
 //   7 end edit frames=2 crc=...
+// clang-format on
 //
 // The first word is the entry's sequence number (1, 2, 3, ... in order).
 // Lines hold the frames' states after the change, so an undo or a redo is
@@ -46,8 +49,9 @@ class Journal {
 
   // The journal of `annotation_file`, for a track of `length` frames. A
   // journal already there (left by a crash, after Recover read it) is kept
-  // and appended to; an incomplete last entry in it is cut off first. The
-  // file is created by the first Append. Throws tracking::DataError when the
+  // and appended to; an incomplete last entry in it is cut off first (one
+  // with no complete entry is removed). The file is created by the first
+  // Append. Throws tracking::DataError when the
   // journal there is damaged or is for another length.
   Journal(const std::filesystem::path& annotation_file, int length);
   ~Journal();
@@ -78,15 +82,25 @@ class Journal {
   int fd_ = -1;
 };
 
-// Whether `annotation_file` has a journal with changes that were never saved.
+// Whether `annotation_file` has a journal beside it: changes since the last
+// save, left by a session that crashed or was closed without saving.
 bool HasJournal(const std::filesystem::path& annotation_file);
+
+// Renames the journal of `annotation_file` to `<journal>.set-aside` (or
+// `.set-aside.2`, `.3`, ... when taken), for a user who chose not to recover
+// it or whose journal is damaged: the next session starts from the saved
+// file, and nothing is deleted. Call it before opening a session on the
+// file, not while one is open. Returns the new name; none when there was no
+// journal. Throws tracking::DataError when the rename fails.
+std::optional<std::filesystem::path> SetJournalAside(
+    const std::filesystem::path& annotation_file);
 
 // The result of Recover.
 struct Recovery {
-  AnnotationTrack track{0};     // the saved annotation with the journal replayed
-  bool journal_found = false;   // false: `track` is just the saved file
-  int entries_replayed = 0;     // complete entries applied
-  int frames_replayed = 0;      // frame lines applied
+  AnnotationTrack track{0};           // the saved annotation with the journal replayed
+  bool journal_found = false;         // false: `track` is just the saved file
+  int entries_replayed = 0;           // complete entries applied
+  int frames_replayed = 0;            // frame lines applied
   std::vector<std::string> warnings;  // e.g. an incomplete last entry was dropped
 };
 

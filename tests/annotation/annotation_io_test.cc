@@ -1,8 +1,8 @@
 #include "annotation/annotation_io.h"
 
-#include <gtest/gtest.h>
-
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "tests/test_support.h"
 #include "tracking/data_error.h"
@@ -17,11 +17,18 @@ using tracking::DataError;
 AnnotationTrack MixedTrack() {
   AnnotationTrack track(6);
   track.Set(0, {Box{10, 20, 30, 40}, Visibility::kVisible, Provenance::kManual, true});
-  track.Set(1, {Box{11.25, 20, 29.5, 40}, Visibility::kPartlyOccluded,
-                Provenance::kUnreviewedProposal, false, 0.1 + 0.2});
+  track.Set(1,
+            {Box{11.25, 20, 29.5, 40},
+             Visibility::kPartlyOccluded,
+             Provenance::kUnreviewedProposal,
+             false,
+             0.1 + 0.2});
   track.Set(2, {std::nullopt, Visibility::kFullyOccluded, Provenance::kManual, false});
-  track.Set(3, {std::nullopt, Visibility::kOutOfView, Provenance::kAcceptedProposal, true, 0.25});
-  track.Set(4, {Box{1e-3, 2, 3, 4}, Visibility::kVisible, Provenance::kInterpolated, false});
+  track.Set(
+      3,
+      {std::nullopt, Visibility::kOutOfView, Provenance::kAcceptedProposal, true, 0.25});
+  track.Set(4,
+            {Box{1e-3, 2, 3, 4}, Visibility::kVisible, Provenance::kInterpolated, false});
   return track;  // frame 5 is not annotated
 }
 
@@ -56,14 +63,20 @@ TEST(AnnotationIoTest, FileKeepsEveryFieldOfEveryFrameExactly) {
 TEST(AnnotationIoTest, TextFormatIsTheDocumentedOne) {
   AnnotationTrack track(2);
   track.Set(0, {Box{10, 20, 30, 40}, Visibility::kVisible, Provenance::kManual, true});
-  track.Set(1, {Box{11, 20, 29, 40}, Visibility::kPartlyOccluded, Provenance::kUnreviewedProposal,
-                false, 0.82});
-  EXPECT_EQ(FormatAnnotation(track),
-            "rgbdann 1\n"
-            "length 2\n"
-            "0 visibility=visible provenance=manual keyframe=1 box=10,20,30,40 confidence=none\n"
-            "1 visibility=partly_occluded provenance=unreviewed keyframe=0 box=11,20,29,40 "
-            "confidence=0.82\n");
+  track.Set(1,
+            {Box{11, 20, 29, 40},
+             Visibility::kPartlyOccluded,
+             Provenance::kUnreviewedProposal,
+             false,
+             0.82});
+  EXPECT_EQ(
+      FormatAnnotation(track),
+      "rgbdann 1\n"
+      "length 2\n"
+      "0 visibility=visible provenance=manual keyframe=1 box=10,20,30,40 "
+      "confidence=none\n"
+      "1 visibility=partly_occluded provenance=unreviewed keyframe=0 box=11,20,29,40 "
+      "confidence=0.82\n");
 }
 
 TEST(AnnotationIoTest, KeysInAnyOrderCommentsAndBlankLinesAreAccepted) {
@@ -79,7 +92,8 @@ TEST(AnnotationIoTest, TruncatedFileIsADataErrorSayingHowFarItGot) {
   test::TempDir dir;
   const DataError error = ReadError(dir, std::string(kHeader) + kGoodFrame);
   EXPECT_EQ(error.file(), (dir / "bad.rgbdann").string());
-  EXPECT_NE(error.message().find("after 1 of 2 frames"), std::string::npos) << error.what();
+  EXPECT_NE(error.message().find("after 1 of 2 frames"), std::string::npos)
+      << error.what();
 }
 
 TEST(AnnotationIoTest, BadFrameLinesNameTheFileAndLine) {
@@ -90,15 +104,22 @@ TEST(AnnotationIoTest, BadFrameLinesNameTheFileAndLine) {
     std::string words;
   };
   const Case cases[] = {
-      {"1 visibility=hidden provenance=manual keyframe=0 box=none confidence=none", "visibility"},
-      {"1 visibility=fully_occluded provenance=manual keyframe=0 box=1,2,3,4 confidence=none",
+      {"1 visibility=hidden provenance=manual keyframe=0 box=none confidence=none",
+       "visibility"},
+      {"1 visibility=fully_occluded provenance=manual keyframe=0 box=1,2,3,4 "
+       "confidence=none",
        "fully occluded"},
-      {"1 visibility=visible provenance=manual keyframe=0 box=none confidence=none", "without a box"},
-      {"1 visibility=visible provenance=manual keyframe=2 box=1,2,3,4 confidence=none", "keyframe"},
-      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3 confidence=none", "4"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=none confidence=none",
+       "without a box"},
+      {"1 visibility=visible provenance=manual keyframe=2 box=1,2,3,4 confidence=none",
+       "keyframe"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3 confidence=none",
+       "4"},
       {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4", "confidence"},
-      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=x", "confidence"},
-      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none flag=1",
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=x",
+       "confidence"},
+      {"1 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none "
+       "flag=1",
        "unknown key"},
       {"2 visibility=visible provenance=manual keyframe=0 box=1,2,3,4 confidence=none",
        "expected frame 1"},
@@ -119,8 +140,13 @@ TEST(AnnotationIoTest, NewerVersionsAndOtherFilesAreRefusedOnLineOne) {
   EXPECT_NE(newer.message().find("version 2"), std::string::npos);
   const DataError other = ReadError(dir, "178,162,121,156,1\n");
   EXPECT_EQ(other.line(), 1);
-  const DataError extra = ReadError(dir, std::string("rgbdann 1\nlength 1\n") + kGoodFrame + kGoodFrame);
+  const DataError extra =
+      ReadError(dir, std::string("rgbdann 1\nlength 1\n") + kGoodFrame + kGoodFrame);
   EXPECT_EQ(extra.line(), 4);
+  const DataError huge = ReadError(dir, "rgbdann 1\nlength 99999999999\n");
+  EXPECT_EQ(huge.line(), 2);  // refused before allocating
+  const DataError short_file = ReadError(dir, "rgbdann 1\nlength 5000000\n");
+  EXPECT_NE(short_file.message().find("after 0 of 5000000"), std::string::npos);
 }
 
 TEST(AnnotationIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporaryFile) {
@@ -139,12 +165,17 @@ TEST(AnnotationIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporaryFile) {
 }
 
 TEST(AnnotationIoTest, TokensRoundTripAndUnknownOnesAreNone) {
-  for (Visibility v : {Visibility::kVisible, Visibility::kPartlyOccluded, Visibility::kFullyOccluded,
+  for (Visibility v : {Visibility::kVisible,
+                       Visibility::kPartlyOccluded,
+                       Visibility::kFullyOccluded,
                        Visibility::kOutOfView}) {
     EXPECT_EQ(ParseVisibility(ToToken(v)), v);
   }
-  for (Provenance p : {Provenance::kNone, Provenance::kManual, Provenance::kAcceptedProposal,
-                       Provenance::kUnreviewedProposal, Provenance::kInterpolated}) {
+  for (Provenance p : {Provenance::kNone,
+                       Provenance::kManual,
+                       Provenance::kAcceptedProposal,
+                       Provenance::kUnreviewedProposal,
+                       Provenance::kInterpolated}) {
     EXPECT_EQ(ParseProvenance(ToToken(p)), p);
   }
   EXPECT_FALSE(ParseVisibility("partly occluded").has_value());

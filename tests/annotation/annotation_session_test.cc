@@ -1,10 +1,10 @@
 #include "annotation/annotation_session.h"
 
-#include <gtest/gtest.h>
-
 #include <stdexcept>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "annotation/annotation_io.h"
 #include "tests/test_support.h"
@@ -18,7 +18,8 @@ using tracking::Box;
 FrameAnnotation Manual(const Box& box, bool keyframe = false) {
   return {box, Visibility::kVisible, Provenance::kManual, keyframe};
 }
-FrameAnnotation Absent(Visibility visibility, Provenance provenance = Provenance::kManual) {
+FrameAnnotation Absent(Visibility visibility,
+                       Provenance provenance = Provenance::kManual) {
   return {std::nullopt, visibility, provenance, false};
 }
 FrameAnnotation Unreviewed(const Box& box, double confidence) {
@@ -99,9 +100,10 @@ TEST(AnnotationSessionTest, SetRangeAndClearAreOneUndoStepEach) {
 
 TEST(AnnotationSessionTest, BadEditsThrowAndChangeNothing) {
   AnnotationSession session(AnnotationTrack(3));
-  EXPECT_THROW(session.SetFrame(0, {Box{1, 1, 5, 5}, Visibility::kFullyOccluded, Provenance::kManual,
-                                    false}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      session.SetFrame(
+          0, {Box{1, 1, 5, 5}, Visibility::kFullyOccluded, Provenance::kManual, false}),
+      std::invalid_argument);
   EXPECT_THROW(session.SetFrame(3, Manual(Box{1, 1, 5, 5})), std::out_of_range);
   EXPECT_THROW(session.SetRange(2, {Manual(Box{1, 1, 5, 5}), Manual(Box{1, 1, 5, 5})}),
                std::out_of_range);
@@ -113,20 +115,24 @@ TEST(AnnotationSessionTest, BadEditsThrowAndChangeNothing) {
   EXPECT_FALSE(session.IsDirty());
 }
 
-TEST(AnnotationSessionTest, ProposalsNeverOverwriteConfirmedFramesAndKeepTheirConfidence) {
+TEST(AnnotationSessionTest,
+     ProposalsNeverOverwriteConfirmedFramesAndKeepTheirConfidence) {
   AnnotationSession session(AnnotationTrack(6));
   session.SetFrame(0, Manual(Box{0, 0, 10, 10}, true));
-  session.SetFrame(1, {Box{1, 0, 10, 10}, Visibility::kVisible, Provenance::kAcceptedProposal, false});
+  session.SetFrame(
+      1, {Box{1, 0, 10, 10}, Visibility::kVisible, Provenance::kAcceptedProposal, false});
   session.SetFrame(2, Absent(Visibility::kFullyOccluded));
   session.SetFrame(3, Unreviewed(Box{3, 0, 10, 10}, 0.2));
-  session.SetFrame(4, {Box{4, 0, 10, 10}, Visibility::kVisible, Provenance::kInterpolated, false});
+  session.SetFrame(
+      4, {Box{4, 0, 10, 10}, Visibility::kVisible, Provenance::kInterpolated, false});
   const AnnotationTrack before = session.track();
 
   std::vector<Proposal> run;
   for (int i = 0; i < 6; ++i) run.push_back({Box{100.0 + i, 0, 10, 10}, 0.5 + 0.1 * i});
   run[5].box.reset();  // lost
   EXPECT_EQ(session.ApplyProposals(0, run), 3);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(session.At(i), before.At(i)) << "confirmed frame " << i;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(session.At(i), before.At(i)) << "confirmed frame " << i;
   for (int i = 3; i < 5; ++i) {
     EXPECT_EQ(session.At(i).provenance, Provenance::kUnreviewedProposal);
     EXPECT_EQ(*session.At(i).box, (Box{100.0 + i, 0, 10, 10}));
@@ -147,8 +153,11 @@ TEST(AnnotationSessionTest, ProposalsNeverOverwriteConfirmedFramesAndKeepTheirCo
 
 TEST(AnnotationSessionTest, AcceptProposalsWithAThresholdLeavesLowAndMissingConfidences) {
   AnnotationSession session(AnnotationTrack(4));
-  session.ApplyProposals(0, {{Box{0, 0, 5, 5}, 0.9}, {Box{0, 0, 5, 5}, 0.69}, {Box{0, 0, 5, 5}, NAN},
-                             {Box{0, 0, 5, 5}, 0.7}});
+  session.ApplyProposals(0,
+                         {{Box{0, 0, 5, 5}, 0.9},
+                          {Box{0, 0, 5, 5}, 0.69},
+                          {Box{0, 0, 5, 5}, NAN},
+                          {Box{0, 0, 5, 5}, 0.7}});
   EXPECT_EQ(session.AcceptProposals(0, 3, 0.7), 2);
   EXPECT_EQ(session.At(0).provenance, Provenance::kAcceptedProposal);
   EXPECT_EQ(session.At(1).provenance, Provenance::kUnreviewedProposal);
@@ -185,14 +194,16 @@ TEST(AnnotationSessionTest, InterpolatesLinearlyBetweenConfirmedBoxesAsOneStep) 
 TEST(AnnotationSessionTest, InterpolationKeepsConfirmedFramesBetweenAndBendsThroughThem) {
   AnnotationSession session(AnnotationTrack(5));
   session.SetFrame(0, Manual(Box{0, 0, 10, 10}));
-  session.SetFrame(2, {Box{20, 0, 10, 10}, Visibility::kPartlyOccluded, Provenance::kManual, false});
+  session.SetFrame(
+      2, {Box{20, 0, 10, 10}, Visibility::kPartlyOccluded, Provenance::kManual, false});
   session.SetFrame(4, Manual(Box{20, 40, 10, 10}));
   ASSERT_TRUE(session.Interpolate(0, 4));
   EXPECT_EQ(*session.At(1).box, (Box{10, 0, 10, 10}));
   EXPECT_EQ(*session.At(2).box, (Box{20, 0, 10, 10}));  // untouched
   EXPECT_EQ(session.At(2).provenance, Provenance::kManual);
   EXPECT_EQ(*session.At(3).box, (Box{20, 20, 10, 10}));
-  EXPECT_EQ(session.At(1).visibility, Visibility::kPartlyOccluded);  // an anchor is partly occluded
+  EXPECT_EQ(session.At(1).visibility,
+            Visibility::kPartlyOccluded);  // an anchor is partly occluded
 }
 
 TEST(AnnotationSessionTest, InterpolationNeverCrossesAFrameWithoutABox) {
@@ -209,7 +220,7 @@ TEST(AnnotationSessionTest, InterpolationNeverCrossesAFrameWithoutABox) {
       EXPECT_NE(why.find("frame 3"), std::string::npos) << why;
       EXPECT_EQ(session.track(), before);
       EXPECT_EQ(session.UndoLabel(), "Set frame 5");  // no step was added
-      EXPECT_FALSE(session.Interpolate(0, 3));  // frame 3 is no end either
+      EXPECT_FALSE(session.Interpolate(0, 3));        // frame 3 is no end either
       // The span before the gap can still be filled.
       session.SetFrame(2, Manual(Box{20, 0, 10, 10}));
       EXPECT_TRUE(session.Interpolate(0, 2));

@@ -1,9 +1,9 @@
 #include "annotation/annotation_track.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 namespace rgbd::annotation {
 namespace {
@@ -12,7 +12,8 @@ using tracking::Box;
 using tracking::MaybeBox;
 
 TEST(AnnotationTrackTest, FromGroundTruthMapsBoxesAndNanRows) {
-  const std::vector<MaybeBox> truth = {Box{10, 20, 30, 40}, std::nullopt, Box{12, 20, 30, 40}};
+  const std::vector<MaybeBox> truth = {
+      Box{10, 20, 30, 40}, std::nullopt, Box{12, 20, 30, 40}};
   const AnnotationTrack track = AnnotationTrack::FromGroundTruth(truth, 5);
   ASSERT_EQ(track.Length(), 5);
   EXPECT_EQ(track.CountAnnotated(), 3);
@@ -29,15 +30,17 @@ TEST(AnnotationTrackTest, FromGroundTruthMapsBoxesAndNanRows) {
 
 TEST(AnnotationTrackTest, RejectsABoxOnAnOccludedFrameAndAVisibleFrameWithout) {
   AnnotationTrack track(3);
-  FrameAnnotation occluded_with_box{Box{1, 1, 5, 5}, Visibility::kFullyOccluded,
-                                    Provenance::kManual, false};
+  FrameAnnotation occluded_with_box{
+      Box{1, 1, 5, 5}, Visibility::kFullyOccluded, Provenance::kManual, false};
   EXPECT_THROW(track.Set(0, occluded_with_box), std::invalid_argument);
-  FrameAnnotation visible_without{std::nullopt, Visibility::kPartlyOccluded, Provenance::kManual,
-                                  false};
+  FrameAnnotation visible_without{
+      std::nullopt, Visibility::kPartlyOccluded, Provenance::kManual, false};
   EXPECT_THROW(track.Set(0, visible_without), std::invalid_argument);
-  FrameAnnotation degenerate{Box{1, 1, 0, 5}, Visibility::kVisible, Provenance::kManual, false};
+  FrameAnnotation degenerate{
+      Box{1, 1, 0, 5}, Visibility::kVisible, Provenance::kManual, false};
   EXPECT_THROW(track.Set(0, degenerate), std::invalid_argument);
-  FrameAnnotation out_of_view{std::nullopt, Visibility::kOutOfView, Provenance::kManual, false};
+  FrameAnnotation out_of_view{
+      std::nullopt, Visibility::kOutOfView, Provenance::kManual, false};
   EXPECT_NO_THROW(track.Set(2, out_of_view));
   EXPECT_EQ(track.At(2).visibility, Visibility::kOutOfView);
   EXPECT_THROW(track.Set(3, out_of_view), std::out_of_range);
@@ -45,8 +48,10 @@ TEST(AnnotationTrackTest, RejectsABoxOnAnOccludedFrameAndAVisibleFrameWithout) {
 
 TEST(AnnotationTrackTest, UnreviewedProposalsAreNotConfirmed) {
   AnnotationTrack track(2);
-  track.Set(0, {Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kUnreviewedProposal, false});
-  track.Set(1, {Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kAcceptedProposal, false});
+  track.Set(
+      0, {Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kUnreviewedProposal, false});
+  track.Set(
+      1, {Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kAcceptedProposal, false});
   EXPECT_FALSE(track.At(0).IsConfirmed());
   EXPECT_TRUE(track.At(1).IsConfirmed());
   EXPECT_STREQ(ToString(track.At(0).provenance), "unreviewed proposal");
@@ -71,7 +76,8 @@ TEST(AnnotationTrackTest, AcceptsAFrameThatIsNotAnnotatedButNotOneWithABox) {
   track.Set(0, {Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kManual, false});
   EXPECT_NO_THROW(track.Set(0, FrameAnnotation{}));
   EXPECT_FALSE(track.At(0).IsAnnotated());
-  FrameAnnotation stray_box{Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kNone, false};
+  FrameAnnotation stray_box{
+      Box{0, 0, 4, 4}, Visibility::kVisible, Provenance::kNone, false};
   EXPECT_FALSE(stray_box.IsValid());
   EXPECT_THROW(track.Set(1, stray_box), std::invalid_argument);
 }

@@ -1,11 +1,11 @@
 #include "annotation/export.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "tests/test_support.h"
 #include "tests/warning_capture.h"
@@ -27,7 +27,9 @@ AnnotationTrack SampleTrack() {
   track.Set(1, {Box{12.5, 20, 28, 40}, V::kPartlyOccluded, Provenance::kManual, false});
   track.Set(2, {std::nullopt, V::kFullyOccluded, Provenance::kManual, false});
   track.Set(3, {std::nullopt, V::kOutOfView, Provenance::kAcceptedProposal, false});
-  track.Set(4, {Box{40, 21, 30, 40}, V::kVisible, Provenance::kUnreviewedProposal, false, 0.75});
+  track.Set(
+      4,
+      {Box{40, 21, 30, 40}, V::kVisible, Provenance::kUnreviewedProposal, false, 0.75});
   track.Set(5, {Box{41, 22, 30, 40}, V::kVisible, Provenance::kInterpolated, false});
   return track;
 }
@@ -47,8 +49,8 @@ TEST(ExportTest, FormatNamesParseIgnoringCase) {
 
 TEST(ExportTest, PtbWritesNanRowsWithTheLastVisibleFrame) {
   test::TempDir dir;
-  const auto files = ExportGroundTruth(SampleTrack(), GroundTruthFormat::kPtb, dir.path(),
-                                       {false, "seq"});
+  const auto files = ExportGroundTruth(
+      SampleTrack(), GroundTruthFormat::kPtb, dir.path(), {false, "seq"});
   ASSERT_EQ(files, (std::vector<std::filesystem::path>{dir / "seq.txt"}));
   EXPECT_EQ(Read(dir / "seq.txt"),
             "10,20,30,40,1\n12.5,20,28,40,2\nNaN,NaN,NaN,NaN,2\nNaN,NaN,NaN,NaN,2\n"
@@ -70,7 +72,8 @@ TEST(ExportTest, LasotWritesZeroBoxesAndCommaLines) {
   test::TempDir dir;
   ExportGroundTruth(SampleTrack(), GroundTruthFormat::kLasot, dir.path());
   EXPECT_EQ(Read(dir / "groundtruth.txt"),
-            "10,20,30,40\n12.5,20,28,40\n0,0,0,0\n0,0,0,0\n40,21,30,40\n41,22,30,40\n0,0,0,0\n");
+            "10,20,30,40\n12.5,20,28,40\n0,0,0,0\n0,0,0,0\n40,21,30,40\n41,22,30,40\n0,0,"
+            "0,0\n");
   EXPECT_EQ(Read(dir / "full_occlusion.txt"), "0,0,1,0,0,0,0\n");
   EXPECT_EQ(Read(dir / "out_of_view.txt"), "0,0,0,1,0,0,0\n");
 }
@@ -80,7 +83,8 @@ TEST(ExportTest, Got10kWritesAbsenceAndCoverBins) {
   ExportGroundTruth(SampleTrack(), GroundTruthFormat::kGot10k, dir.path());
   EXPECT_EQ(Read(dir / "absence.label"), "0\n0\n1\n1\n0\n0\n1\n");
   EXPECT_EQ(Read(dir / "cover.label"), "8\n4\n0\n0\n8\n8\n0\n");
-  EXPECT_EQ(Read(dir / "groundtruth.txt").substr(0, 30), "10,20,30,40\n12.5,20,28,40\nNaN,");
+  EXPECT_EQ(Read(dir / "groundtruth.txt").substr(0, 30),
+            "10,20,30,40\n12.5,20,28,40\nNaN,");
 }
 
 TEST(ExportTest, MotWritesOnlyFramesWithABoxOneBased) {
@@ -99,9 +103,12 @@ TEST(ExportTest, CsvKeepsEverythingAndRoundTripsExactly) {
   const AnnotationTrack track = SampleTrack();
   ExportGroundTruth(track, GroundTruthFormat::kCsv, dir / "seq");
   const std::string text = Read(dir / "seq" / "seq.csv");
-  EXPECT_EQ(text.substr(0, text.find('\n')), "frame,x,y,w,h,visibility,provenance,keyframe,confidence");
-  EXPECT_NE(text.find("\n4,40,21,30,40,visible,unreviewed,0,0.75\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("\n2,NaN,NaN,NaN,NaN,fully_occluded,manual,0,NaN\n"), std::string::npos);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "frame,x,y,w,h,visibility,provenance,keyframe,confidence");
+  EXPECT_NE(text.find("\n4,40,21,30,40,visible,unreviewed,0,0.75\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n2,NaN,NaN,NaN,NaN,fully_occluded,manual,0,NaN\n"),
+            std::string::npos);
   EXPECT_EQ(ImportGroundTruth(GroundTruthFormat::kCsv, dir / "seq"), track);
 }
 
@@ -115,20 +122,45 @@ struct RoundTrip {
 TEST(ExportTest, ExportThenImportKeepsBoxesAndWhatTheFormatCanSayOfVisibility) {
   const RoundTrip cases[] = {
       {GroundTruthFormat::kPtb,
-       {V::kVisible, V::kVisible, V::kFullyOccluded, V::kFullyOccluded, V::kVisible, V::kVisible,
+       {V::kVisible,
+        V::kVisible,
+        V::kFullyOccluded,
+        V::kFullyOccluded,
+        V::kVisible,
+        V::kVisible,
         V::kFullyOccluded}},
       {GroundTruthFormat::kVot,
-       {V::kVisible, V::kPartlyOccluded, V::kFullyOccluded, V::kOutOfView, V::kVisible, V::kVisible,
+       {V::kVisible,
+        V::kPartlyOccluded,
+        V::kFullyOccluded,
+        V::kOutOfView,
+        V::kVisible,
+        V::kVisible,
         V::kFullyOccluded}},
       {GroundTruthFormat::kLasot,
-       {V::kVisible, V::kVisible, V::kFullyOccluded, V::kOutOfView, V::kVisible, V::kVisible,
+       {V::kVisible,
+        V::kVisible,
+        V::kFullyOccluded,
+        V::kOutOfView,
+        V::kVisible,
+        V::kVisible,
         V::kFullyOccluded}},
       {GroundTruthFormat::kGot10k,
-       {V::kVisible, V::kPartlyOccluded, V::kFullyOccluded, V::kFullyOccluded, V::kVisible,
-        V::kVisible, V::kFullyOccluded}},
+       {V::kVisible,
+        V::kPartlyOccluded,
+        V::kFullyOccluded,
+        V::kFullyOccluded,
+        V::kVisible,
+        V::kVisible,
+        V::kFullyOccluded}},
       {GroundTruthFormat::kMot,
-       {V::kVisible, V::kPartlyOccluded, V::kFullyOccluded, V::kFullyOccluded, V::kVisible,
-        V::kVisible, V::kFullyOccluded}},
+       {V::kVisible,
+        V::kPartlyOccluded,
+        V::kFullyOccluded,
+        V::kFullyOccluded,
+        V::kVisible,
+        V::kVisible,
+        V::kFullyOccluded}},
   };
   const AnnotationTrack track = SampleTrack();
   for (const RoundTrip& c : cases) {
@@ -154,9 +186,10 @@ TEST(ExportTest, ConfirmedOnlyLeavesOutProposalsAndInterpolatedFrames) {
   ExportOptions options;
   options.confirmed_only = true;
   ExportGroundTruth(SampleTrack(), GroundTruthFormat::kVot, dir.path(), options);
-  EXPECT_EQ(Read(dir / "groundtruth.txt"),
-            "10,20,30,40\n12.5,20,28,40\nnan,nan,nan,nan\nnan,nan,nan,nan\nnan,nan,nan,nan\n"
-            "nan,nan,nan,nan\nnan,nan,nan,nan\n");
+  EXPECT_EQ(
+      Read(dir / "groundtruth.txt"),
+      "10,20,30,40\n12.5,20,28,40\nnan,nan,nan,nan\nnan,nan,nan,nan\nnan,nan,nan,nan\n"
+      "nan,nan,nan,nan\nnan,nan,nan,nan\n");
   ExportGroundTruth(SampleTrack(), GroundTruthFormat::kCsv, dir / "c", options);
   const AnnotationTrack back = ImportGroundTruth(GroundTruthFormat::kCsv, dir / "c");
   EXPECT_EQ(back.CountAnnotated(), 4);
@@ -179,13 +212,15 @@ TEST(ExportTest, ImportPadsShortGroundTruthAndCutsLongOneWithAWarning) {
   test::WriteFile(dir / "groundtruth.txt", "1,2,3,4\nnan,nan,nan,nan\n5,6,7,8\n");
   ImportOptions options;
   options.length = 5;
-  const AnnotationTrack padded = ImportGroundTruth(GroundTruthFormat::kVot, dir.path(), options);
+  const AnnotationTrack padded =
+      ImportGroundTruth(GroundTruthFormat::kVot, dir.path(), options);
   EXPECT_EQ(padded.Length(), 5);
   EXPECT_EQ(padded.CountAnnotated(), 3);
   EXPECT_FALSE(padded.At(3).IsAnnotated());
   test::WarningCapture warnings;
   options.length = 2;
-  const AnnotationTrack cut = ImportGroundTruth(GroundTruthFormat::kVot, dir.path(), options);
+  const AnnotationTrack cut =
+      ImportGroundTruth(GroundTruthFormat::kVot, dir.path(), options);
   EXPECT_EQ(cut.Length(), 2);
   ASSERT_EQ(warnings.Warnings().size(), 1u);
   EXPECT_NE(warnings.Warnings()[0].find("groundtruth.txt"), std::string::npos);
@@ -199,7 +234,8 @@ TEST(ExportTest, MotImportReadsOneObjectAndFillsFramesWithoutARow) {
   EXPECT_THROW(ImportGroundTruth(GroundTruthFormat::kMot, dir.path()), DataError);
   ImportOptions options;
   options.mot_id = 2;
-  const AnnotationTrack track = ImportGroundTruth(GroundTruthFormat::kMot, dir.path(), options);
+  const AnnotationTrack track =
+      ImportGroundTruth(GroundTruthFormat::kMot, dir.path(), options);
   ASSERT_EQ(track.Length(), 4);
   EXPECT_EQ(track.At(0).visibility, V::kPartlyOccluded);
   EXPECT_EQ(*track.At(0).box, (Box{50, 50, 5, 5}));
@@ -209,8 +245,10 @@ TEST(ExportTest, MotImportReadsOneObjectAndFillsFramesWithoutARow) {
 }
 
 // Writes `text` to `dir/relative` and returns the DataError importing throws.
-DataError ImportError(GroundTruthFormat format, const test::TempDir& dir,
-                      const std::string& relative, const std::string& text) {
+DataError ImportError(GroundTruthFormat format,
+                      const test::TempDir& dir,
+                      const std::string& relative,
+                      const std::string& text) {
   std::filesystem::create_directories((dir / relative).parent_path());
   test::WriteFile(dir / relative, text);
   try {
@@ -236,14 +274,20 @@ TEST(ExportTest, BadInputNamesTheFileAndLine) {
       {GroundTruthFormat::kMot, "gt/gt.txt", "1,1,1,1,5,5,1,1,1\n1,1,2,2,5,5,1,1,1\n", 2},
       {GroundTruthFormat::kMot, "gt/gt.txt", "0,1,1,1,5,5,1,1,1\n", 1},
       {GroundTruthFormat::kCsv, "seq.csv", "frame,x\n", 1},
-      {GroundTruthFormat::kCsv, "seq.csv",
-       "frame,x,y,w,h,visibility,provenance,keyframe,confidence\n0,1,2,3,4,seen,manual,0,NaN\n", 2},
-      {GroundTruthFormat::kCsv, "seq.csv",
+      {GroundTruthFormat::kCsv,
+       "seq.csv",
+       "frame,x,y,w,h,visibility,provenance,keyframe,confidence\n0,1,2,3,4,seen,manual,0,"
+       "NaN\n",
+       2},
+      {GroundTruthFormat::kCsv,
+       "seq.csv",
        "frame,x,y,w,h,visibility,provenance,keyframe,confidence\n"
        "0,1,2,3,4,visible,manual,0,NaN\n0,1,2,3,4,visible,manual,0,NaN\n",
        3},
-      {GroundTruthFormat::kCsv, "seq.csv",
-       "frame,x,y,w,h,visibility,provenance,keyframe,confidence\n0,1,2,3,4,out_of_view,manual,0,NaN\n",
+      {GroundTruthFormat::kCsv,
+       "seq.csv",
+       "frame,x,y,w,h,visibility,provenance,keyframe,confidence\n0,1,2,3,4,out_of_view,"
+       "manual,0,NaN\n",
        2},
       {GroundTruthFormat::kPtb, "seq.txt", "1,2,3,4,1\n1,2,-3,4,2\n", 2},
   };
@@ -258,9 +302,11 @@ TEST(ExportTest, BadInputNamesTheFileAndLine) {
 TEST(ExportTest, BadLabelFilesNameTheFileAndLine) {
   test::TempDir dir;
   test::WriteFile(dir / "groundtruth.txt", "1,2,3,4\n1,2,3,4\n");
-  const DataError cover = ImportError(GroundTruthFormat::kGot10k, dir, "cover.label", "8\n9\n");
+  const DataError cover =
+      ImportError(GroundTruthFormat::kGot10k, dir, "cover.label", "8\n9\n");
   EXPECT_EQ(cover.line(), 2);
-  const DataError tag = ImportError(GroundTruthFormat::kVot, dir, "out-of-frame.tag", "0\n2\n");
+  const DataError tag =
+      ImportError(GroundTruthFormat::kVot, dir, "out-of-frame.tag", "0\n2\n");
   EXPECT_EQ(tag.file(), (dir / "out-of-frame.tag").string());
   EXPECT_EQ(tag.line(), 2);
   EXPECT_THROW(ImportGroundTruth(GroundTruthFormat::kPtb, dir / "absent"), DataError);
@@ -272,7 +318,8 @@ TEST(ExportTest, PtbFixturesImportAndExportByteForByte) {
     SCOPED_TRACE(name);
     const auto source = data / "ptb" / name;
     const AnnotationTrack track = ImportGroundTruth(GroundTruthFormat::kPtb, source);
-    const auto boxes = tracking::ReadPtbGroundTruth(source / (std::string(name) + ".txt"));
+    const auto boxes =
+        tracking::ReadPtbGroundTruth(source / (std::string(name) + ".txt"));
     ASSERT_EQ(track.Length(), static_cast<int>(boxes.size()));
     EXPECT_EQ(track.Boxes(), boxes);
     test::TempDir out;
@@ -288,8 +335,10 @@ TEST(ExportTest, PtbFixtureWithOcclusionSurvivesTheRichFormats) {
       ImportGroundTruth(GroundTruthFormat::kPtb, data / "ptb" / "new_ex_occ4");
   const auto boxes = track.Boxes();
   ASSERT_GT(std::count(boxes.begin(), boxes.end(), std::nullopt), 0);  // it has NaN rows
-  for (GroundTruthFormat format : {GroundTruthFormat::kVot, GroundTruthFormat::kLasot,
-                                   GroundTruthFormat::kGot10k, GroundTruthFormat::kMot,
+  for (GroundTruthFormat format : {GroundTruthFormat::kVot,
+                                   GroundTruthFormat::kLasot,
+                                   GroundTruthFormat::kGot10k,
+                                   GroundTruthFormat::kMot,
                                    GroundTruthFormat::kCsv}) {
     SCOPED_TRACE(ToString(format));
     test::TempDir out;

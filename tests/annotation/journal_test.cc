@@ -1,13 +1,13 @@
 #include "annotation/journal.h"
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <sstream>
-#include <string>
-#include <vector>
 
 #include "annotation/annotation_io.h"
 #include "annotation/annotation_session.h"
@@ -44,7 +44,9 @@ struct Fixture {
   std::filesystem::path file = dir / "seq.rgbdann";
   std::filesystem::path journal = Journal::PathFor(file);
 
-  AnnotationSession Open(int length = 10) { return AnnotationSession::Open(file, length); }
+  AnnotationSession Open(int length = 10) {
+    return AnnotationSession::Open(file, length);
+  }
   std::string JournalText() const { return test::ReadFile(journal); }
 };
 
@@ -56,9 +58,10 @@ TEST(JournalTest, EveryEditIsInTheJournalAtOnceInTheDocumentedFormat) {
   const std::vector<std::string> lines = Lines(f.JournalText());
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0].rfind("rgbdann-journal 1 length=5 crc=", 0), 0u) << lines[0];
-  EXPECT_EQ(lines[1].rfind("1 set 1 visibility=visible provenance=manual keyframe=0 box=1,2,30,40 "
-                           "confidence=none crc=",
-                           0),
+  EXPECT_EQ(lines[1].rfind(
+                "1 set 1 visibility=visible provenance=manual keyframe=0 box=1,2,30,40 "
+                "confidence=none crc=",
+                0),
             0u)
       << lines[1];
   EXPECT_EQ(lines[4].rfind("1 end edit frames=3 crc=", 0), 0u) << lines[4];
@@ -174,19 +177,21 @@ TEST(JournalTest, ADamagedLineBeforeTheEndIsADataErrorNamingFileAndLine) {
     for (int i = 0; i < 3; ++i) session.SetFrame(i, Manual(10 + i));
   }
   const std::vector<std::string> good = Lines(f.JournalText());
-  auto expect_error_at = [&](std::vector<std::string> lines, int line, const char* words) {
-    test::WriteFile(f.journal, Join(lines));
-    try {
-      Recover(f.file);
-      ADD_FAILURE() << "no DataError for line " << line;
-    } catch (const DataError& error) {
-      EXPECT_EQ(error.file(), f.journal.string());
-      EXPECT_EQ(error.line(), line);
-      EXPECT_NE(error.message().find(words), std::string::npos) << error.what();
-    }
-  };
+  auto expect_error_at =
+      [&](std::vector<std::string> lines, int line, const char* words) {
+        test::WriteFile(f.journal, Join(lines));
+        try {
+          Recover(f.file);
+          ADD_FAILURE() << "no DataError for line " << line;
+        } catch (const DataError& error) {
+          EXPECT_EQ(error.file(), f.journal.string());
+          EXPECT_EQ(error.line(), line);
+          EXPECT_NE(error.message().find(words), std::string::npos) << error.what();
+        }
+      };
   std::vector<std::string> flipped = good;
-  flipped[3][flipped[3].find("box=11") + 4] = '7';  // x 11 -> 71, checksum no longer matches
+  flipped[3][flipped[3].find("box=11") + 4] =
+      '7';  // x 11 -> 71, checksum no longer matches
   expect_error_at(flipped, 4, "checksum");
   std::vector<std::string> dropped = good;
   dropped.erase(dropped.begin() + 3, dropped.begin() + 5);  // the whole second entry
@@ -194,6 +199,34 @@ TEST(JournalTest, ADamagedLineBeforeTheEndIsADataErrorNamingFileAndLine) {
   std::vector<std::string> blank = good;
   blank[2] = "";
   expect_error_at(blank, 3, "checksum");
+}
+
+TEST(JournalTest, ADamagedJournalCanBeSetAsideAndTheSavedFileOpened) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open(4);
+    session.SetFrame(0, Manual(1));
+    session.Save();
+    session.SetFrame(1, Manual(2));
+    session.SetFrame(2, Manual(3));
+  }
+  std::string text = f.JournalText();
+  text[text.find("box=2") + 4] = '9';
+  test::WriteFile(f.journal, text);
+  EXPECT_THROW(AnnotationSession::Open(f.file, 4), DataError);
+  const auto aside = SetJournalAside(f.file);
+  ASSERT_TRUE(aside.has_value());
+  EXPECT_EQ(aside->filename(), "seq.rgbdann.journal.set-aside");
+  EXPECT_EQ(test::ReadFile(*aside), text);  // kept, not deleted
+  EXPECT_FALSE(HasJournal(f.file));
+  EXPECT_FALSE(SetJournalAside(f.file).has_value());
+  AnnotationSession session = AnnotationSession::Open(f.file, 4);
+  EXPECT_FALSE(session.IsDirty());
+  EXPECT_TRUE(session.At(0).IsAnnotated());
+  EXPECT_FALSE(session.At(1).IsAnnotated());
+  session.SetFrame(3, Manual(4));
+  EXPECT_EQ(Recover(f.file).track, session.track());  // a new journal
+  EXPECT_EQ(SetJournalAside(f.file)->filename(), "seq.rgbdann.journal.set-aside.2");
 }
 
 TEST(JournalTest, AJournalForAnotherLengthIsRefused) {
@@ -260,7 +293,10 @@ void ApplyCrashEdit(AnnotationSession& session, int k) {
 
 // The child: applies edits and reports each completed one through `fd`
 // until it is killed.
-[[noreturn]] void RunCrashChild(const std::filesystem::path& file, int length, int edits, int fd) {
+[[noreturn]] void RunCrashChild(const std::filesystem::path& file,
+                                int length,
+                                int edits,
+                                int fd) {
   try {
     AnnotationSession session = AnnotationSession::Open(file, length);
     for (int k = 0; k < edits; ++k) {
@@ -289,7 +325,8 @@ TEST(JournalTest, AKilledSessionLosesNoCompletedEdit) {
   }
   ::close(fds[1]);
   int reported = 0;
-  for (int done = 0; reported < kKillAfter && ::read(fds[0], &done, sizeof(done)) == sizeof(done);) {
+  for (int done = 0;
+       reported < kKillAfter && ::read(fds[0], &done, sizeof(done)) == sizeof(done);) {
     reported = done;
   }
   ::kill(child, SIGKILL);  // while it keeps editing
