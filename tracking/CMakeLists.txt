@@ -28,6 +28,9 @@ add_library(rgbd_tracking
   track_job.cc
   hog_features.cc
   svm_detector.cc
+  flow_tracker.cc
+  depth_model.cc
+  baseline_tracker.cc
 )
 target_link_libraries(rgbd_tracking
   PUBLIC

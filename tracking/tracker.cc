@@ -4,6 +4,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "tracking/baseline_tracker.h"
 #include "tracking/opencv_trackers.h"
 
 namespace rgbd::tracking {
@@ -22,6 +23,10 @@ struct RegistryEntry {
 // An immutable table, not state: it is built once and only read.
 const std::vector<RegistryEntry>& Registry() {
   static const std::vector<RegistryEntry> kRegistry = {
+      {"rgb", [](const std::string& n) { return CreateBaselineTracker(n); }},
+      {"rgbd", [](const std::string& n) { return CreateBaselineTracker(n); }},
+      {"rgbocc", [](const std::string& n) { return CreateBaselineTracker(n); }},
+      {"rgbdocc", [](const std::string& n) { return CreateBaselineTracker(n); }},
       {"kcf", [](const std::string& n) { return CreateKcfTracker({}, n); }},
       {"csrt", [](const std::string& n) { return CreateCsrtTracker({}, n); }},
       {"mil", [](const std::string& n) { return CreateMilTracker({}, n); }},

@@ -1,0 +1,160 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tracking/depth_model.h"
+#include "tracking/flow_tracker.h"
+#include "tracking/svm_detector.h"
+#include "tracking/tracker.h"
+
+namespace rgbd::tracking {
+
+// The paper's baseline RGBD tracker (section 2): a linear SVM on HOG of
+// colour (and depth) run as a sliding window near the last position, an
+// optical-flow tracker, their fusion c = c_d + alpha c_t r(t, d), a Gaussian
+// model of the target's depth that drops candidates at the wrong depth and
+// re-centres the chosen box, and occlusion handling: entering an occlusion
+// state when the occlusion likelihood O_i is high and the detector unsure,
+// an occluder model tracked by flow, candidates from the detector and from
+// segmenting depth near the occluder, no box until one passes the recovery
+// test, and no model update meanwhile.
+//
+// The four variants of section 4.4 are option sets: RGB (colour HOG), RGBD
+// (colour and depth HOG), RGBOcc and RGBDOcc (the same with occlusion
+// handling). All four use the depth model when the frames have depth.
+struct BaselineOptions {
+  // Depth HOG beside the colour HOG (RGBD and RGBDOcc).
+  bool use_depth_features = true;
+  // Occlusion detection and recovery (RGBOcc and RGBDOcc).
+  bool handle_occlusion = true;
+  // Candidate gating and re-centring by the target's depth model.
+  bool use_depth_model = true;
+
+  SvmDetectorOptions detector;  // detector.hog.use_depth follows use_depth_features
+  FlowTrackerOptions flow;
+  DepthModelOptions depth;
+
+  // Fusion weight alpha of the flow tracker's vote.
+  double alpha = 0.5;
+  // Detection searches a region this many times the box's size around the
+  // position the flow predicts, at these scales of the last box.
+  double search_factor = 2.0;
+  std::vector<double> scales = {0.95, 1.0, 1.05};
+  // The flow's box predicts the position when c_t is at least this.
+  double min_flow_confidence = 0.2;
+  // Models are updated at a box whose detector confidence c_d is at least
+  // this (and O_i below occlusion_enter), the SVM every update_interval
+  // such frames (its hard negative mining is the costliest step).
+  double update_min_confidence = 0.55;
+  int update_interval = 3;
+  // Occlusion state: entered when O_i > occlusion_enter and c_d of the best
+  // candidate < occlusion_max_confidence, or when no candidate agrees with
+  // the target's depth.
+  double occlusion_enter = 0.35;
+  double occlusion_max_confidence = 0.6;
+  // Below this fused confidence (c / (1 + alpha)) the tracker outputs no
+  // box even outside the occlusion state.
+  double lost_confidence = 0.15;
+  // Recovery: a candidate's area at least recover_min_area of the target's
+  // area before the occlusion, at most recover_max_occluder_overlap of it
+  // under the occluder's box, and c_d at least recover_min_confidence.
+  double recover_min_area = 0.35;
+  double recover_max_occluder_overlap = 0.35;
+  double recover_min_confidence = 0.6;
+  // When the best candidate's c_d is below redetect_confidence the detector
+  // also searches the wider region of the occlusion state around the box.
+  double redetect_confidence = 0.4;
+  // While occluded the search region starts at this many times the target's
+  // size around the occluder and the last box and grows by
+  // recovery_search_growth a frame.
+  double recovery_search_factor = 3.0;
+  double recovery_search_growth = 0.1;
+  double max_recovery_search_factor = 8.0;
+  // The box reported is the minimal box around the pixels near the tracked
+  // box (grown by tighten_context of its size) whose depth agrees with the
+  // target, as the ground truth is the minimal box around the visible part;
+  // adapt_box makes that the box the models track too.
+  bool tighten_output = true;
+  bool adapt_box = false;
+  double adapt_rate = 0.3;
+  double tighten_context = 0.1;
+  // The box's size follows the target's depth (s = mu_before / mu_after)
+  // at each model update.
+  bool scale_from_depth = true;
+
+  bool Check() const;
+};
+
+// The variants by name ("rgb", "rgbd", "rgbocc", "rgbdocc", any case);
+// throws std::invalid_argument for another name.
+BaselineOptions BaselineVariant(const std::string& name);
+
+// What the tracker concluded in the last Update(), for the annotator's
+// depth panel and the inspection views.
+struct BaselineState {
+  bool occluded = false;
+  double occlusion_likelihood = 0.0;  // O_i of the last box
+  DepthGaussian target;
+  DepthGaussian occluder;             // valid while occluded
+  MaybeBox occluder_box;
+  MaybeBox model_box;                 // the box the models track
+  double detector_confidence = 0.0;   // c_d of the chosen candidate
+  double flow_confidence = 0.0;       // c_t
+  int num_candidates = 0;
+};
+
+class BaselineTracker : public Tracker {
+ public:
+  // Throws std::invalid_argument when !options.Check().
+  explicit BaselineTracker(const BaselineOptions& options, std::string name = "rgbdocc");
+
+  std::string Name() const override { return name_; }
+  void Init(const RgbdFrame& frame, const Box& box) override;
+  TrackResult Update(const RgbdFrame& frame) override;
+
+  const BaselineOptions& Options() const { return options_; }
+  const BaselineState& State() const { return state_; }
+
+ private:
+  struct Candidate {
+    Box box;
+    double detector = 0.0;  // c_d
+    double fused = 0.0;     // c
+  };
+
+  TrackResult Track(const RgbdFrame& frame, const cv::Mat& gray);
+  TrackResult SearchWhileOccluded(const RgbdFrame& frame, const cv::Mat& gray);
+  void EnterOcclusion(const RgbdFrame& frame, const Box& box);
+  // Takes `followed` as the target's depth model (rescaling box_ by the
+  // depth change)
+  // and, every update_interval calls, the SVM.
+  void UpdateModels(const RgbdFrame& frame, const DepthGaussian& followed);
+  bool HasDepth(const RgbdFrame& frame) const;
+  std::vector<Candidate> SegmentationCandidates(const RgbdFrame& frame,
+                                                const cv::Rect& region) const;
+  TrackResult Output(const Box& box, double confidence) const;
+  // The box to report for the tracked `box` (see tighten_output).
+  Box Reported(const RgbdFrame& frame, const Box& box) const;
+
+  BaselineOptions options_;
+  std::string name_;
+  SvmDetector detector_;
+  BaselineState state_;
+  Box box_;                  // the target's box (the models' reference)
+  double target_area_ = 0.0; // area before the occlusion
+  int occluded_frames_ = 0;
+  int weak_frames_ = 0;      // consecutive frames of a weak best detection
+  int updates_ = 0;
+  cv::Mat previous_gray_;
+  int width_ = 0;
+  int height_ = 0;
+  bool initialised_ = false;
+};
+
+std::unique_ptr<Tracker> CreateBaselineTracker(const std::string& variant);
+
+}  // namespace rgbd::tracking

@@ -1,0 +1,362 @@
+#include "tracking/depth_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "tracking/hog_features.h"
+
+namespace rgbd::tracking {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The pixels of a box inside the image, on a regular grid of at most
+// max_samples points.
+struct BoxGrid {
+  cv::Rect rect;
+  int step = 1;
+
+  BoxGrid(const cv::Mat& depth, const Box& box, int max_samples) {
+    if (depth.type() != CV_16UC1) {
+      throw std::invalid_argument("depth model: depth must be CV_16UC1 millimetres");
+    }
+    const cv::Rect image(0, 0, depth.cols, depth.rows);
+    if (box.IsValid()) {
+      const int x0 = static_cast<int>(std::floor(box.x));
+      const int y0 = static_cast<int>(std::floor(box.y));
+      const int x1 = static_cast<int>(std::ceil(box.Right()));
+      const int y1 = static_cast<int>(std::ceil(box.Bottom()));
+      rect = cv::Rect(x0, y0, x1 - x0, y1 - y0) & image;
+    }
+    const double area = static_cast<double>(rect.area());
+    if (max_samples > 0 && area > max_samples) {
+      step = static_cast<int>(std::ceil(std::sqrt(area / max_samples)));
+    }
+  }
+
+  // f(x, y, depth) for every sampled pixel, depth 0 when missing.
+  template <typename F>
+  void ForEach(const cv::Mat& depth, F&& f) const {
+    for (int y = rect.y; y < rect.y + rect.height; y += step) {
+      const uint16_t* row = depth.ptr<uint16_t>(y);
+      for (int x = rect.x; x < rect.x + rect.width; x += step) f(x, y, row[x]);
+    }
+  }
+};
+
+double SigmaFloor(double mean_mm, const DepthModelOptions& options) {
+  return options.min_sigma_mm + 2.0 * KinectDepthSigmaMm(mean_mm);
+}
+
+struct Mode {
+  double depth_mm = 0.0;
+  double mass = 0.0;
+};
+
+// Local maxima of the [1 2 1]-smoothed histogram of `depths`, nearest first,
+// each with the mass of the bins up to the neighbouring valleys.
+std::vector<Mode> FindModes(const std::vector<float>& depths, double bin_mm) {
+  std::vector<Mode> modes;
+  if (depths.empty()) return modes;
+  const auto [lo_it, hi_it] = std::minmax_element(depths.begin(), depths.end());
+  const double lo = *lo_it;
+  const int bins = static_cast<int>((*hi_it - lo) / bin_mm) + 1;
+  std::vector<double> counts(static_cast<size_t>(bins) + 2, 0.0);  // padded
+  for (float d : depths) counts[static_cast<size_t>((d - lo) / bin_mm) + 1] += 1.0;
+  std::vector<double> smooth(counts.size(), 0.0);
+  for (size_t i = 1; i + 1 < counts.size(); ++i) {
+    smooth[i] = 0.25 * counts[i - 1] + 0.5 * counts[i] + 0.25 * counts[i + 1];
+  }
+  for (size_t i = 1; i + 1 < smooth.size(); ++i) {
+    // A plateau counts once, at its first bin.
+    if (smooth[i] <= 0.0 || smooth[i] < smooth[i + 1] || smooth[i] <= smooth[i - 1]) continue;
+    size_t left = i, right = i;
+    while (left > 1 && smooth[left - 1] <= smooth[left] && smooth[left - 1] > 0.0) --left;
+    while (right + 2 < smooth.size() && smooth[right + 1] <= smooth[right] &&
+           smooth[right + 1] > 0.0) {
+      ++right;
+    }
+    double mass = 0.0;
+    for (size_t k = left; k <= right; ++k) mass += counts[k];
+    modes.push_back({lo + (static_cast<double>(i) - 0.5) * bin_mm, mass});
+  }
+  return modes;
+}
+
+// Mean and deviation of the depths within fit_sigmas of the estimate,
+// iterated from `start`.
+DepthGaussian Refine(const std::vector<float>& depths,
+                     double start_mm,
+                     int pixels,
+                     const DepthModelOptions& options) {
+  DepthGaussian g;
+  g.mean_mm = start_mm;
+  g.sigma_mm = std::max(options.bin_mm, SigmaFloor(start_mm, options));
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    const double lo = g.mean_mm - options.fit_sigmas * g.sigma_mm;
+    const double hi = g.mean_mm + options.fit_sigmas * g.sigma_mm;
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (float d : depths) {
+      if (d < lo || d > hi) continue;
+      sum += d;
+      sum2 += static_cast<double>(d) * d;
+      ++n;
+    }
+    if (n == 0) break;
+    const double mean = sum / n;
+    const double var = std::max(0.0, sum2 / n - mean * mean);
+    g.mean_mm = mean;
+    g.sigma_mm = std::max(std::sqrt(var), SigmaFloor(mean, options));
+    g.weight = pixels > 0 ? static_cast<double>(n) / pixels : 0.0;
+  }
+  return g;
+}
+
+int CountPixels(const BoxGrid& grid) {
+  const int nx = (grid.rect.width + grid.step - 1) / grid.step;
+  const int ny = (grid.rect.height + grid.step - 1) / grid.step;
+  return nx * ny;
+}
+
+std::vector<float> Sample(const cv::Mat& depth, const BoxGrid& grid) {
+  std::vector<float> out;
+  out.reserve(static_cast<size_t>(CountPixels(grid)));
+  grid.ForEach(depth, [&](int, int, uint16_t d) {
+    if (d > 0) out.push_back(static_cast<float>(d));
+  });
+  return out;
+}
+
+DepthGaussian FitDominantNearest(const std::vector<float>& depths,
+                                 int pixels,
+                                 const DepthModelOptions& options) {
+  const std::vector<Mode> modes = FindModes(depths, options.bin_mm);
+  if (modes.empty()) return {};
+  double biggest = 0.0;
+  for (const Mode& m : modes) biggest = std::max(biggest, m.mass);
+  for (const Mode& m : modes) {  // nearest first
+    if (m.mass >= options.mode_min_mass * biggest) {
+      return Refine(depths, m.depth_mm, pixels, options);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+double DepthGaussian::Density(double depth_mm) const {
+  if (!IsValid()) return 0.0;
+  const double z = (depth_mm - mean_mm) / sigma_mm;
+  return std::exp(-0.5 * z * z) / (sigma_mm * std::sqrt(2.0 * kPi));
+}
+
+bool DepthModelOptions::Check() const {
+  return bin_mm > 0.0 && mode_min_mass > 0.0 && mode_min_mass <= 1.0 && fit_sigmas > 0.0 &&
+         min_sigma_mm >= 0.0 && learning_rate >= 0.0 && learning_rate <= 1.0 &&
+         search_sigmas > 0.0 && max_jump_mm >= 0.0 && agree_sigmas > 0.0 &&
+         min_agreement >= 0.0 && min_agreement <= 1.0 && recentre_context >= 0.0 &&
+         recentre_rate >= 0.0 && recentre_rate <= 1.0 && max_recentre >= 0.0 &&
+         max_samples > 0;
+}
+
+std::vector<float> DepthsInBox(const cv::Mat& depth, const Box& box, int max_samples) {
+  return Sample(depth, BoxGrid(depth, box, max_samples));
+}
+
+DepthHistogram ComputeDepthHistogram(const cv::Mat& depth,
+                                     const Box& box,
+                                     double bin_mm,
+                                     int max_samples) {
+  if (!(bin_mm > 0.0)) throw std::invalid_argument("ComputeDepthHistogram: bin_mm <= 0");
+  const BoxGrid grid(depth, box, max_samples);
+  const std::vector<float> depths = Sample(depth, grid);
+  DepthHistogram hist;
+  hist.bin_mm = bin_mm;
+  hist.pixels = CountPixels(grid);
+  hist.valid = static_cast<int>(depths.size());
+  if (depths.empty()) return hist;
+  const auto [lo, hi] = std::minmax_element(depths.begin(), depths.end());
+  hist.first_mm = std::floor(*lo / bin_mm) * bin_mm;
+  hist.counts.assign(static_cast<size_t>((*hi - hist.first_mm) / bin_mm) + 1, 0);
+  for (float d : depths) ++hist.counts[static_cast<size_t>((d - hist.first_mm) / bin_mm)];
+  return hist;
+}
+
+DepthGaussian FitTargetDepth(const cv::Mat& depth,
+                             const Box& box,
+                             const DepthModelOptions& options) {
+  if (!options.Check()) throw std::invalid_argument("FitTargetDepth: invalid options");
+  const BoxGrid grid(depth, box, options.max_samples);
+  return FitDominantNearest(Sample(depth, grid), CountPixels(grid), options);
+}
+
+DepthGaussian FitDepthNear(const cv::Mat& depth,
+                           const Box& box,
+                           const DepthGaussian& prior,
+                           const DepthModelOptions& options) {
+  if (!options.Check()) throw std::invalid_argument("FitDepthNear: invalid options");
+  if (!prior.IsValid()) return FitTargetDepth(depth, box, options);
+  const BoxGrid grid(depth, box, options.max_samples);
+  const std::vector<float> depths = Sample(depth, grid);
+  // Farther modes within search_sigmas (at least max_jump_mm); nearer ones
+  // only within two sigmas, since what suddenly appears in front of the
+  // target is an occluder, not the target.
+  const double far = std::max(options.search_sigmas * prior.sigma_mm, options.max_jump_mm);
+  const double near = 2.0 * prior.sigma_mm;
+  const double min_mass = 0.05 * static_cast<double>(depths.size());
+  const Mode* best = nullptr;
+  const std::vector<Mode> modes = FindModes(depths, options.bin_mm);
+  for (const Mode& m : modes) {
+    const double offset = m.depth_mm - prior.mean_mm;
+    if (offset > far || offset < -near || m.mass < min_mass) continue;
+    if (!best || std::abs(offset) < std::abs(best->depth_mm - prior.mean_mm)) best = &m;
+  }
+  if (!best) return {};
+  return Refine(depths, best->depth_mm, CountPixels(grid), options);
+}
+
+DepthGaussian FitOccluderDepth(const cv::Mat& depth,
+                               const Box& box,
+                               const DepthGaussian& target,
+                               const DepthModelOptions& options) {
+  if (!options.Check()) throw std::invalid_argument("FitOccluderDepth: invalid options");
+  if (!target.IsValid()) return {};
+  const BoxGrid grid(depth, box, options.max_samples);
+  std::vector<float> front = Sample(depth, grid);
+  const double threshold = target.mean_mm - target.sigma_mm;
+  front.erase(std::remove_if(front.begin(), front.end(), [&](float d) { return d >= threshold; }),
+              front.end());
+  DepthGaussian g = FitDominantNearest(front, CountPixels(grid), options);
+  return g;
+}
+
+DepthGaussian BlendDepth(const DepthGaussian& model, const DepthGaussian& fit, double rate) {
+  if (!fit.IsValid()) return model;
+  if (!model.IsValid()) return fit;
+  DepthGaussian out;
+  out.mean_mm = (1.0 - rate) * model.mean_mm + rate * fit.mean_mm;
+  out.sigma_mm = (1.0 - rate) * model.sigma_mm + rate * fit.sigma_mm;
+  out.weight = (1.0 - rate) * model.weight + rate * fit.weight;
+  return out;
+}
+
+double OcclusionLikelihood(const cv::Mat& depth,
+                           const Box& box,
+                           const DepthGaussian& target,
+                           int max_samples) {
+  if (!target.IsValid()) return 0.0;
+  const BoxGrid grid(depth, box, max_samples);
+  const double threshold = target.mean_mm - target.sigma_mm;
+  int pixels = 0, front = 0;
+  grid.ForEach(depth, [&](int, int, uint16_t d) {
+    ++pixels;
+    if (d > 0 && d < threshold) ++front;
+  });
+  return pixels > 0 ? static_cast<double>(front) / pixels : 0.0;
+}
+
+double DepthAgreement(const cv::Mat& depth,
+                      const Box& box,
+                      const DepthGaussian& target,
+                      double sigmas,
+                      int max_samples) {
+  if (!target.IsValid()) return 0.0;
+  const BoxGrid grid(depth, box, max_samples);
+  const double reach = sigmas * target.sigma_mm;
+  int pixels = 0, agree = 0;
+  grid.ForEach(depth, [&](int, int, uint16_t d) {
+    ++pixels;
+    if (d > 0 && std::abs(d - target.mean_mm) <= reach) ++agree;
+  });
+  return pixels > 0 ? static_cast<double>(agree) / pixels : 0.0;
+}
+
+MaybeBox TightenToDepth(const cv::Mat& depth,
+                        const Box& box,
+                        const DepthGaussian& target,
+                        const DepthModelOptions& options,
+                        double context,
+                        double min_fill) {
+  if (!target.IsValid() || !box.IsValid()) return std::nullopt;
+  const Box grown{box.x - context * box.w,
+                  box.y - context * box.h,
+                  box.w * (1 + 2 * context),
+                  box.h * (1 + 2 * context)};
+  const BoxGrid grid(depth, grown, options.max_samples);
+  if (grid.rect.area() == 0) return std::nullopt;
+  const int step = grid.step;
+  const int nx = (grid.rect.width + step - 1) / step;
+  const int ny = (grid.rect.height + step - 1) / step;
+  const double reach = options.agree_sigmas * target.sigma_mm;
+  cv::Mat agree(ny, nx, CV_8UC1, cv::Scalar(0));
+  int count = 0;
+  grid.ForEach(depth, [&](int x, int y, uint16_t d) {
+    if (d == 0 || std::abs(d - target.mean_mm) > reach) return;
+    agree.at<uint8_t>((y - grid.rect.y) / step, (x - grid.rect.x) / step) = 1;
+    ++count;
+  });
+  const double box_cells = box.Area() / (static_cast<double>(step) * step);
+  if (count == 0 || count < options.min_agreement * box_cells) return std::nullopt;
+  // The run of cells around `centre` whose count reaches min_fill of the
+  // biggest, bridging gaps of a few cells.
+  const auto run = [min_fill](const std::vector<int>& counts, int centre) {
+    const int biggest = *std::max_element(counts.begin(), counts.end());
+    const int n = static_cast<int>(counts.size());
+    const auto on = [&](int i) { return counts[static_cast<size_t>(i)] >= min_fill * biggest; };
+    int seed = -1;
+    for (int r = 0; r < n && seed < 0; ++r) {
+      if (centre - r >= 0 && centre - r < n && on(centre - r)) seed = centre - r;
+      else if (centre + r < n && centre + r >= 0 && on(centre + r)) seed = centre + r;
+    }
+    if (seed < 0) return std::pair<int, int>(0, -1);
+    const int gap = std::max(2, n / 20);
+    int lo = seed, hi = seed;
+    for (int i = seed - 1, miss = 0; i >= 0 && miss <= gap; --i) {
+      if (on(i)) lo = i, miss = 0; else ++miss;
+    }
+    for (int i = seed + 1, miss = 0; i < n && miss <= gap; ++i) {
+      if (on(i)) hi = i, miss = 0; else ++miss;
+    }
+    return std::pair<int, int>(lo, hi);
+  };
+  std::vector<int> columns(static_cast<size_t>(nx), 0);
+  for (int y = 0; y < ny; ++y) {
+    const uint8_t* row = agree.ptr<uint8_t>(y);
+    for (int x = 0; x < nx; ++x) columns[static_cast<size_t>(x)] += row[x];
+  }
+  const int cx = static_cast<int>((box.CenterX() - grid.rect.x) / step);
+  const auto [x0, x1] = run(columns, cx);
+  if (x1 < x0) return std::nullopt;
+  std::vector<int> rows(static_cast<size_t>(ny), 0);
+  for (int y = 0; y < ny; ++y) {
+    const uint8_t* row = agree.ptr<uint8_t>(y);
+    for (int x = x0; x <= x1; ++x) rows[static_cast<size_t>(y)] += row[x];
+  }
+  const int cy = static_cast<int>((box.CenterY() - grid.rect.y) / step);
+  const auto [y0, y1] = run(rows, cy);
+  if (y1 < y0) return std::nullopt;
+  return ClipToImage(Box{static_cast<double>(grid.rect.x + x0 * step),
+                         static_cast<double>(grid.rect.y + y0 * step),
+                         static_cast<double>((x1 - x0 + 1) * step),
+                         static_cast<double>((y1 - y0 + 1) * step)},
+                     depth.cols, depth.rows);
+}
+
+Box RecentreOnDepth(const cv::Mat& depth,
+                    const Box& box,
+                    const DepthGaussian& target,
+                    const DepthModelOptions& options) {
+  const MaybeBox region = TightenToDepth(depth, box, target, options, options.recentre_context);
+  if (!region) return box;
+  const double dx = std::clamp(options.recentre_rate * (region->CenterX() - box.CenterX()),
+                               -options.max_recentre * box.w,
+                               options.max_recentre * box.w);
+  const double dy = std::clamp(options.recentre_rate * (region->CenterY() - box.CenterY()),
+                               -options.max_recentre * box.h,
+                               options.max_recentre * box.h);
+  return Box{box.x + dx, box.y + dy, box.w, box.h};
+}
+
+}  // namespace rgbd::tracking
