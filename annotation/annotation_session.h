@@ -32,6 +32,9 @@ using Proposal = tracking::TrackResult;
 // an annotation that is not FrameAnnotation::IsValid(), std::out_of_range for
 // frames outside the track); a journal that cannot be written throws
 // tracking::DataError, and the edit is then not applied.
+//
+// Not thread-safe: one thread (the GUI's) owns the session; a tracker
+// running on a worker hands its output over with ApplyProposals.
 class AnnotationSession {
  public:
   // Called after every change with the first and last frame it touched

@@ -69,6 +69,30 @@ TEST(JournalTest, EveryEditIsInTheJournalAtOnceInTheDocumentedFormat) {
   EXPECT_EQ(Recover(f.file).track, session.track());
 }
 
+TEST(JournalTest, JournalCountsEntriesAndChecksFrames) {
+  Fixture f;
+  Journal journal(f.file, 3);
+  EXPECT_EQ(journal.path(), f.dir / "seq.rgbdann.journal");
+  journal.Append(ChangeKind::kEdit, {});
+  EXPECT_EQ(journal.last_sequence(), 0);
+  EXPECT_FALSE(HasJournal(f.file));
+  journal.Append(ChangeKind::kEdit, {{2, Manual(1)}});
+  journal.Append(ChangeKind::kUndo, {{2, FrameAnnotation{}}, {0, Manual(2)}});
+  EXPECT_EQ(journal.last_sequence(), 2);
+  EXPECT_THROW(journal.Append(ChangeKind::kEdit, {{3, Manual(1)}}), std::out_of_range);
+  EXPECT_EQ(journal.last_sequence(), 2);
+  const Recovery recovery = Recover(f.file);
+  EXPECT_EQ(recovery.entries_replayed, 2);
+  EXPECT_FALSE(recovery.track.At(2).IsAnnotated());
+  EXPECT_EQ(recovery.track.At(0), Manual(2));
+  // A second writer continues the numbering.
+  Journal(f.file, 3).Append(ChangeKind::kRedo, {{1, Manual(3)}});
+  EXPECT_NE(f.JournalText().find("3 end redo frames=1"), std::string::npos);
+  journal.Discard();
+  EXPECT_FALSE(HasJournal(f.file));
+  EXPECT_EQ(journal.last_sequence(), 0);
+}
+
 TEST(JournalTest, UndoAndRedoAreJournaledAsTheStatesTheyRestore) {
   Fixture f;
   AnnotationSession session = f.Open();
