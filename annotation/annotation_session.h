@@ -52,6 +52,10 @@ class AnnotationSession {
   // given) and journals every change from then on. A session with replayed
   // changes starts dirty. Throws tracking::DataError for a damaged file or
   // journal, or a file with another length.
+  //
+  // To ask the user first: HasJournal(file) says there is unsaved work;
+  // Recover(file) shows what it holds; SetJournalAside(file) before Open
+  // starts from the saved file instead, keeping the journal's copy.
   static AnnotationSession Open(const std::filesystem::path& file,
                                 int length,
                                 Recovery* recovery = nullptr);
