@@ -177,6 +177,40 @@ TEST(JournalTest, ATruncatedLastLineIsDroppedWithAWarning) {
   EXPECT_NE(f.JournalText().find("3 end edit"), std::string::npos);
 }
 
+TEST(JournalTest, AJournalCutAtAnyByteRecoversTheEntriesBeforeTheCut) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open(6);
+    session.Save();
+    session.SetFrame(0, Manual(1));
+    session.SetRange(1, {Manual(2), Manual(3)});
+    session.Undo();
+    session.Clear(0, 5);
+  }
+  const std::string text = f.JournalText();
+  std::vector<std::size_t> entry_ends;  // byte offsets just after each "end" line
+  for (std::size_t at = text.find(" end "); at != std::string::npos;
+       at = text.find(" end ", at + 1)) {
+    entry_ends.push_back(text.find('\n', at) + 1);
+  }
+  ASSERT_EQ(entry_ends.size(), 4u);
+  for (std::size_t cut = 0; cut <= text.size(); ++cut) {
+    test::WriteFile(f.journal, text.substr(0, cut));
+    int complete = 0;
+    while (complete < 4 && entry_ends[complete] <= cut) ++complete;
+    try {
+      const Recovery recovery = Recover(f.file);
+      ASSERT_EQ(recovery.entries_replayed, complete) << "cut at byte " << cut;
+      EXPECT_EQ(recovery.warnings.empty(),
+                cut == 0 || (complete > 0 && entry_ends[complete - 1] == cut) ||
+                    text.find('\n') + 1 == cut)
+          << "cut at byte " << cut;
+    } catch (const DataError& error) {
+      FAIL() << "cut at byte " << cut << ": " << error.what();
+    }
+  }
+}
+
 TEST(JournalTest, AnEntryWithoutItsClosingLineIsDropped) {
   Fixture f;
   {
