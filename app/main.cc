@@ -2,11 +2,17 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <opencv2/core.hpp>
 
 #include "app/command.h"
 #include "tracking/data_error.h"
 
 int main(int argc, char** argv) {
+  // OpenCV's own loops run on one thread: DIS optical flow splits its patch
+  // search into one stripe per thread and its flow depends on the split, so
+  // a tracker's boxes would differ between machines. Work is parallel
+  // across sequences instead (--threads).
+  cv::setNumThreads(1);
   CLI::App app{"rgbdtrack: annotate, track and benchmark RGBD (colour + depth) video"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", "rgbdtrack 0.1.0");

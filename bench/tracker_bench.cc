@@ -59,6 +59,8 @@ void BM_TrackerUpdate(benchmark::State& state, const std::string& name) {
 // One row per name of the registry, so that new trackers appear by
 // themselves.
 const bool kRegistered = [] {
+  // One core, as rgbdtrack runs trackers (OpenCV's own threads off).
+  cv::setNumThreads(1);
   for (const std::string& name : TrackerNames()) {
     benchmark::RegisterBenchmark(("BM_TrackerUpdate/" + name).c_str(), BM_TrackerUpdate, name)
         ->Unit(benchmark::kMillisecond)

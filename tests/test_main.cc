@@ -41,6 +41,10 @@ TempDir::~TempDir() {
 
 void FixSeeds() {
   cv::theRNG().state = 12345;
+  // As rgbdtrack does: OpenCV's own loops on one thread (DIS splits its
+  // patch search into one stripe per thread and its flow depends on the
+  // split), so that a tracker gives the same boxes on every machine.
+  cv::setNumThreads(1);
   std::srand(12345);
 }
 

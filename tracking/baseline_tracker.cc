@@ -218,10 +218,15 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
       depth_model ? OcclusionLikelihood(frame.depth, chosen, followed) : 0.0;
 
   if (options_.handle_occlusion && depth_model &&
-      state_.occlusion_likelihood > options_.occlusion_enter &&
       best.detector < options_.occlusion_max_confidence) {
-    EnterOcclusion(frame, chosen);
-    return TrackResult{std::nullopt, 0.0};
+    // An unsure detector may have jumped off a target that is being
+    // covered: the occluder shows at the target's last box.
+    const double at_last = OcclusionLikelihood(frame.depth, box_, state_.target);
+    if (std::max(state_.occlusion_likelihood, at_last) > options_.occlusion_enter) {
+      state_.occlusion_likelihood = std::max(state_.occlusion_likelihood, at_last);
+      EnterOcclusion(frame, at_last > state_.occlusion_likelihood ? box_ : chosen);
+      return TrackResult{std::nullopt, 0.0};
+    }
   }
   box_ = chosen;
   const Box reported = Reported(frame, box_);

@@ -37,6 +37,12 @@ cv::Point2f SampleFlow(const cv::Mat& flow, cv::Point2f p) {
   return (1 - fy) * ((1 - fx) * a + fx * b) + fy * ((1 - fx) * c + fx * d);
 }
 
+double SampleGrey(const cv::Mat& grey, cv::Point2f p) {
+  const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, grey.cols - 1);
+  const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, grey.rows - 1);
+  return grey.at<uint8_t>(y, x);
+}
+
 double Median(std::vector<double>& values) {
   const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), mid, values.end());
@@ -47,7 +53,7 @@ double Median(std::vector<double>& values) {
 
 bool FlowTrackerOptions::Check() const {
   return context >= 0.0 && context <= 4.0 && max_crop_side >= 16 && grid_points >= 3 &&
-         grid_points <= 40 && max_fb_error > 0.0 && max_scale_step >= 1.0 &&
+         grid_points <= 40 && max_fb_error > 0.0 && max_grey_change > 0.0 && max_scale_step >= 1.0 &&
          dis_preset >= 0 && dis_preset <= 2;
 }
 
@@ -103,6 +109,9 @@ FlowResult TrackBoxByFlow(const cv::Mat& previous,
   const double sx = static_cast<double>(a.cols) / crop.width;
   const double sy = static_cast<double>(a.rows) / crop.height;
 
+  cv::Mat smooth_a, smooth_b;
+  cv::blur(a, smooth_a, cv::Size(3, 3));
+  cv::blur(b, smooth_b, cv::Size(3, 3));
   cv::Mat forward, backward;
   cv::DISOpticalFlow& dis = Dis(options.dis_preset);
   dis.calc(a, b, forward);
@@ -125,6 +134,12 @@ FlowResult TrackBoxByFlow(const cv::Mat& previous,
       const cv::Point2f back = q + SampleFlow(backward, q);
       ++result.num_points;
       if (cv::norm(back - p) > tolerance) continue;
+      // Forward-backward consistency alone passes a target replaced by a
+      // still occluder (no motion either way); the point must also look
+      // the same where the flow took it.
+      if (std::abs(SampleGrey(smooth_a, p) - SampleGrey(smooth_b, q)) > options.max_grey_change) {
+        continue;
+      }
       from.push_back(p);
       to.push_back(q);
     }

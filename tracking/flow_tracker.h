@@ -10,7 +10,7 @@ namespace rgbd::tracking {
 // DIS) between two frames inside a crop around the box, the box moved by the
 // median displacement of a grid of points inside it and scaled by the median
 // ratio of their pairwise distances; its confidence c_t comes from the
-// forward-backward consistency of those points.
+// forward-backward and photometric consistency of those points.
 struct FlowTrackerOptions {
   // The crop spans the box plus this many box sizes on each side, so that a
   // displacement of up to that much stays inside it.
@@ -24,6 +24,10 @@ struct FlowTrackerOptions {
   // within this fraction of the box's smaller side (and at least 1 pixel of
   // the crop): the motion of an occluded or untextured point is not.
   double max_fb_error = 0.08;
+  // ... and when its grey level (3 x 3 mean, 0-255) changes by at most this
+  // much along the flow: forward-backward consistency alone accepts a target
+  // replaced by a still occluder.
+  double max_grey_change = 24.0;
   // Scale changes per frame beyond [1 / max_scale_step, max_scale_step] are
   // clamped.
   double max_scale_step = 1.15;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -244,7 +246,18 @@ void SvmDetector::Retrain() {
   if (const char* error = check_parameter(&prob, &param)) {
     throw std::logic_error(std::string("liblinear: ") + error);
   }
-  std::unique_ptr<model, ModelDeleter> m(train(&prob, &param));
+  std::unique_ptr<model, ModelDeleter> m;
+  {
+    // liblinear's dual coordinate descent visits the samples in an order
+    // drawn from the C library's rand(), a process-wide generator: seeded
+    // here under one lock, every training gives the same model whatever ran
+    // before it and on whichever thread (a tracker's boxes would otherwise
+    // depend on the history of the process).
+    static std::mutex rand_mutex;
+    const std::lock_guard<std::mutex> lock(rand_mutex);
+    std::srand(static_cast<unsigned>(options_.seed));
+    m.reset(train(&prob, &param));
+  }
   int model_labels[2] = {0, 0};
   get_labels(m.get(), model_labels);
   const int positive_index = model_labels[0] == 1 ? 0 : 1;

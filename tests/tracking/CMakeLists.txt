@@ -23,6 +23,9 @@ foreach(name
     eval_job
     hog_features
     svm_detector
+    flow_tracker
+    depth_model
+    baseline_tracker
     tracker
     opencv_trackers
     track_job

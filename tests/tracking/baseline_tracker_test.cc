@@ -1,0 +1,178 @@
+#include "tracking/baseline_tracker.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tracking/evaluation.h"
+#include "tracking/synth_scene.h"
+#include "tracking/synth_suite.h"
+
+namespace rgbd::tracking {
+namespace {
+
+struct Clip {
+  std::vector<RgbdFrame> frames;
+  std::vector<MaybeBox> truth;
+};
+
+Clip Render(const SynthSpec& spec, int frames) {
+  SynthSpec s = spec;
+  if (frames > 0) s.num_frames = frames;
+  const SynthScene scene(s);
+  Clip clip;
+  for (int i = 0; i < scene.NumFrames(); ++i) {
+    SynthFrame f = scene.Render(i, /*with_buffers=*/false);
+    clip.frames.push_back(std::move(f.rgbd));
+    clip.truth.push_back(f.truth.box);
+  }
+  return clip;
+}
+
+SynthSpec SuiteSpec(const std::string& name) {
+  for (const SynthSpec& s : BuiltInSuite()) {
+    if (s.name == name) return s;
+  }
+  throw std::logic_error("no suite sequence " + name);
+}
+
+// The demo: a person walks behind a partition and is fully hidden for a
+// stretch of frames in the middle.
+const Clip& Demo() {
+  static const Clip clip = Render(DemoSpec(), 0);
+  return clip;
+}
+
+std::vector<TrackResult> RunOver(Tracker& tracker, const Clip& clip, const Box& start) {
+  tracker.Init(clip.frames[0], start);
+  std::vector<TrackResult> out{{start, 1.0}};
+  for (size_t i = 1; i < clip.frames.size(); ++i) out.push_back(tracker.Update(clip.frames[i]));
+  return out;
+}
+
+TEST(BaselineTrackerTest, VariantsAreOptionSets) {
+  EXPECT_FALSE(BaselineVariant("rgb").use_depth_features);
+  EXPECT_FALSE(BaselineVariant("rgb").handle_occlusion);
+  EXPECT_TRUE(BaselineVariant("RGBD").use_depth_features);
+  EXPECT_FALSE(BaselineVariant("rgbd").handle_occlusion);
+  EXPECT_FALSE(BaselineVariant("RGBOcc").use_depth_features);
+  EXPECT_TRUE(BaselineVariant("rgbocc").handle_occlusion);
+  EXPECT_TRUE(BaselineVariant("rgbdocc").use_depth_features);
+  EXPECT_TRUE(BaselineVariant("rgbdocc").handle_occlusion);
+  EXPECT_THROW(BaselineVariant("rgbx"), std::invalid_argument);
+  for (const char* name : {"rgb", "rgbd", "rgbocc", "rgbdocc"}) {
+    EXPECT_EQ(CreateTracker(name)->Name(), name);
+  }
+  EXPECT_EQ(CreateTracker("RGBDOcc")->Name(), "rgbdocc");
+  BaselineOptions bad;
+  bad.alpha = -1.0;
+  EXPECT_FALSE(bad.Check());
+  EXPECT_THROW(BaselineTracker{bad}, std::invalid_argument);
+}
+
+TEST(BaselineTrackerTest, Errors) {
+  const Clip& clip = Demo();
+  BaselineTracker tracker(BaselineVariant("rgbdocc"));
+  EXPECT_THROW(tracker.Update(clip.frames[1]), std::logic_error);
+  EXPECT_THROW(tracker.Init(clip.frames[0], Box{0, 0, 0, 5}), std::invalid_argument);
+  EXPECT_THROW(tracker.Init(clip.frames[0], Box{900, 900, 40, 40}), std::invalid_argument);
+  tracker.Init(clip.frames[0], *clip.truth[0]);
+  RgbdFrame small;
+  small.color = cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+  EXPECT_THROW(tracker.Update(small), std::invalid_argument);
+}
+
+// Occlusion handling end to end on the demo: O_i rises as the partition
+// covers the person, the tracker enters the occlusion state and outputs no
+// box while the person is hidden (where RGBD without occlusion handling
+// keeps a box: Type II errors), then recovers the person on the other side.
+TEST(BaselineTrackerTest, NoBoxWhileFullyOccludedThenRecovers) {
+  const Clip& clip = Demo();
+  ASSERT_TRUE(clip.truth[0].has_value());
+  BaselineTracker occ(BaselineVariant("rgbdocc"), "rgbdocc");
+  occ.Init(clip.frames[0], *clip.truth[0]);
+  std::vector<TrackResult> results{{*clip.truth[0], 1.0}};
+  std::vector<double> likelihood{0.0};
+  int first_occluded = -1;
+  for (size_t i = 1; i < clip.frames.size(); ++i) {
+    results.push_back(occ.Update(clip.frames[i]));
+    likelihood.push_back(occ.State().occlusion_likelihood);
+    if (first_occluded < 0 && occ.State().occluded) first_occluded = static_cast<int>(i);
+  }
+  ASSERT_GT(first_occluded, 5) << "never entered the occlusion state";
+
+  int hidden = 0, hidden_without_box = 0, first_hidden = -1, last_hidden = -1;
+  for (size_t i = 0; i < clip.truth.size(); ++i) {
+    if (clip.truth[i]) continue;
+    ++hidden;
+    hidden_without_box += !results[i].box;
+    if (first_hidden < 0) first_hidden = static_cast<int>(i);
+    last_hidden = static_cast<int>(i);
+  }
+  ASSERT_GT(hidden, 10);
+  // O_i: low at the start, high just before the occlusion state.
+  EXPECT_LT(likelihood[3], 0.2);
+  EXPECT_GT(*std::max_element(likelihood.begin() + first_occluded - 3,
+                              likelihood.begin() + first_occluded + 1),
+            0.3);
+  // It enters the occlusion state about when the person disappears.
+  EXPECT_LE(std::abs(first_occluded - first_hidden), 5);
+  EXPECT_GE(hidden_without_box, hidden * 9 / 10) << hidden_without_box << " of " << hidden;
+
+  // Recovery: found again soon after the person reappears.
+  int recovered = -1;
+  for (size_t i = static_cast<size_t>(last_hidden) + 1; i < clip.truth.size(); ++i) {
+    if (results[i].box && clip.truth[i] && Iou(*results[i].box, *clip.truth[i]) >= 0.5) {
+      recovered = static_cast<int>(i);
+      break;
+    }
+  }
+  ASSERT_GE(recovered, 0) << "never recovered";
+  EXPECT_LE(recovered - last_hidden, 20);
+  // And followed for a while.
+  int good = 0;
+  for (int i = recovered; i < recovered + 10; ++i) {
+    good += clip.truth[i] && results[i].box && Iou(*results[i].box, *clip.truth[i]) >= 0.5;
+  }
+  EXPECT_GE(good, 7) << "of the 10 frames after the recovery";
+
+  // Without occlusion handling the box stays on while the person is hidden.
+  BaselineTracker plain(BaselineVariant("rgbd"), "rgbd");
+  const std::vector<TrackResult> kept = RunOver(plain, clip, *clip.truth[0]);
+  int kept_boxes = 0;
+  for (size_t i = 0; i < clip.truth.size(); ++i) kept_boxes += !clip.truth[i] && kept[i].box;
+  EXPECT_GE(kept_boxes, hidden * 9 / 10);
+  std::printf("hidden %d: rgbdocc no box on %d, rgbd box on %d; recovered %d frames after\n",
+              hidden, hidden_without_box, kept_boxes, recovered - last_hidden);
+}
+
+// Replay: each variant started from shifted boxes on an unoccluded clip
+// stays on the target.
+TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {
+  const Clip clip = Render(SuiteSpec("synth_rigid_illumination"), 60);
+  ASSERT_TRUE(clip.truth[0].has_value());
+  const Box truth = *clip.truth[0];
+  const std::vector<cv::Point2d> shifts = {{0, 0}, {4, -3}, {-5, 4}};
+  for (const char* variant : {"rgb", "rgbd", "rgbocc", "rgbdocc"}) {
+    for (const cv::Point2d& shift : shifts) {
+      BaselineTracker tracker(BaselineVariant(variant), variant);
+      const Box start{truth.x + shift.x, truth.y + shift.y, truth.w, truth.h};
+      const FrameScores scores = ScoreFrames(RunOver(tracker, clip, start), clip.truth);
+      int success = 0;
+      for (double r : scores.overlaps) success += r >= 0.5;
+      const double rate = static_cast<double>(success) / scores.Size();
+      const double error = MeanCenterError(scores);
+      EXPECT_GE(rate, 0.9) << variant << " shifted by " << shift;
+      // Within 10 % of the box's diagonal.
+      EXPECT_LE(error, 0.1 * std::hypot(truth.w, truth.h)) << variant << " shifted by " << shift;
+      std::printf("%-8s shift (%+.0f,%+.0f): success %.2f, centre error %.1f px\n",
+                  variant, shift.x, shift.y, rate, error);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

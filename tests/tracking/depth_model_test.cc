@@ -1,0 +1,159 @@
+#include "tracking/depth_model.h"
+
+#include <cmath>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include "tracking/hog_features.h"
+
+namespace rgbd::tracking {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+
+cv::Mat Flat(uint16_t mm) { return cv::Mat(kHeight, kWidth, CV_16UC1, cv::Scalar(mm)); }
+
+// Adds Gaussian noise of `sigma` mm to the valid pixels.
+void AddNoise(cv::Mat& depth, double sigma, uint64_t seed) {
+  cv::Mat noise(depth.size(), CV_32FC1);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
+  for (int y = 0; y < depth.rows; ++y) {
+    for (int x = 0; x < depth.cols; ++x) {
+      uint16_t& d = depth.at<uint16_t>(y, x);
+      if (d > 0) d = static_cast<uint16_t>(std::lround(d + noise.at<float>(y, x)));
+    }
+  }
+}
+
+TEST(DepthModelTest, FitsTheTargetsGaussianAndIgnoresTheBackground) {
+  cv::Mat depth = Flat(4000);
+  depth(cv::Rect(100, 60, 70, 100)).setTo(2000);
+  AddNoise(depth, 20.0, 1);
+  // The box is 30 % background on the right.
+  const Box box{100, 60, 100, 100};
+  const DepthGaussian g = FitTargetDepth(depth, box);
+  ASSERT_TRUE(g.IsValid());
+  EXPECT_NEAR(g.mean_mm, 2000.0, 5.0);
+  // The measured spread, or the floor (30 mm + twice the Kinect's noise).
+  const double floor = 30.0 + 2.0 * KinectDepthSigmaMm(2000.0);
+  EXPECT_NEAR(g.sigma_mm, std::max(20.0, floor), 3.0);
+  EXPECT_NEAR(g.weight, 0.7, 0.03);
+  EXPECT_NEAR(g.Density(g.mean_mm), 1.0 / (g.sigma_mm * std::sqrt(2.0 * M_PI)), 1e-9);
+}
+
+TEST(DepthModelTest, TheTargetIsTheNearestDominantMode) {
+  // 45 % of the box at 1500 mm and 55 % at 2500 mm: both dominate, the
+  // nearest is the target.
+  cv::Mat depth = Flat(2500);
+  depth(cv::Rect(100, 60, 45, 100)).setTo(1500);
+  AddNoise(depth, 10.0, 2);
+  EXPECT_NEAR(FitTargetDepth(depth, Box{100, 60, 100, 100}).mean_mm, 1500.0, 10.0);
+  // A sliver in front (10 %) does not dominate.
+  cv::Mat sliver = Flat(2500);
+  sliver(cv::Rect(100, 60, 10, 100)).setTo(1500);
+  EXPECT_NEAR(FitTargetDepth(sliver, Box{100, 60, 100, 100}).mean_mm, 2500.0, 10.0);
+  // No depth at all: no model.
+  EXPECT_FALSE(FitTargetDepth(Flat(0), Box{100, 60, 100, 100}).IsValid());
+}
+
+TEST(DepthModelTest, OcclusionLikelihoodRisesAsAnOccluderEnters) {
+  const Box box{100, 60, 80, 100};
+  cv::Mat scene = Flat(4000);
+  scene(cv::Rect(100, 60, 80, 100)).setTo(2500);
+  const DepthGaussian target = FitTargetDepth(scene, box);
+  ASSERT_NEAR(target.mean_mm, 2500.0, 1.0);
+  double last = -1.0;
+  for (int covered = 0; covered <= 80; covered += 10) {
+    cv::Mat depth = scene.clone();
+    if (covered > 0) depth(cv::Rect(100, 40, covered, 160)).setTo(1800);  // from the left
+    AddNoise(depth, 15.0, static_cast<uint64_t>(covered) + 3);
+    const double o = OcclusionLikelihood(depth, box, target);
+    EXPECT_NEAR(o, covered / 80.0, 0.02) << covered << " columns covered";
+    EXPECT_GT(o, last);
+    last = o;
+  }
+  // The target's own noise and a slight approach are not an occluder.
+  cv::Mat closer = scene.clone();
+  closer(cv::Rect(100, 60, 80, 100)).setTo(2470);
+  AddNoise(closer, 15.0, 99);
+  EXPECT_LT(OcclusionLikelihood(closer, box, target), 0.05);
+}
+
+TEST(DepthModelTest, FitNearFollowsTheTargetNotTheOccluder) {
+  const Box box{100, 60, 80, 100};
+  cv::Mat depth = Flat(4000);
+  depth(cv::Rect(100, 60, 80, 100)).setTo(2400);
+  depth(cv::Rect(100, 60, 50, 100)).setTo(1700);  // an occluder covers 5/8
+  AddNoise(depth, 15.0, 4);
+  DepthGaussian prior;
+  prior.mean_mm = 2450.0;
+  prior.sigma_mm = 60.0;
+  const DepthGaussian near = FitDepthNear(depth, box, prior);
+  EXPECT_NEAR(near.mean_mm, 2400.0, 10.0);
+  // The occluder's own model: the mode in front.
+  const DepthGaussian occluder = FitOccluderDepth(depth, box, near);
+  EXPECT_NEAR(occluder.mean_mm, 1700.0, 10.0);
+  // Blending moves part of the way.
+  const DepthGaussian blended = BlendDepth(prior, near, 0.5);
+  EXPECT_NEAR(blended.mean_mm, 0.5 * (2450.0 + near.mean_mm), 1e-9);
+  // Nothing near the prior: no fit.
+  prior.mean_mm = 3300.0;
+  EXPECT_FALSE(FitDepthNear(Flat(1000), box, prior).IsValid());
+}
+
+TEST(DepthModelTest, TightenFindsTheTargetAndKeepsTheFloorOut) {
+  // A 40 x 100 target at 2000 mm standing on a floor whose depth grows by
+  // 20 mm a row upwards (away from the camera), in front of a far wall.
+  cv::Mat depth = Flat(5000);
+  const cv::Rect target(140, 80, 40, 100);
+  for (int y = target.y + target.height; y < kHeight; ++y) {
+    const int d = 2000 - 20 * (y - (target.y + target.height));
+    depth.row(y).setTo(d);
+  }
+  for (int y = 120; y < target.y + target.height; ++y) {
+    depth.row(y).setTo(2000 + 20 * (target.y + target.height - y));
+  }
+  depth(target).setTo(2000);
+  AddNoise(depth, 8.0, 5);
+  const Box loose{130, 70, 70, 120};  // the target is in its left part
+  const DepthGaussian g = FitTargetDepth(depth, Box{145, 90, 30, 80});
+  const MaybeBox tight = TightenToDepth(depth, loose, g);
+  ASSERT_TRUE(tight.has_value());
+  EXPECT_NEAR(tight->x, target.x, 2.0);
+  EXPECT_NEAR(tight->Right(), target.x + target.width, 2.0);
+  EXPECT_NEAR(tight->y, target.y, 2.0);
+  // The floor band at the feet's depth adds a few rows at most.
+  EXPECT_GE(tight->Bottom(), target.y + target.height - 1);
+  EXPECT_LE(tight->Bottom(), target.y + target.height + 16);
+
+  // Re-centring moves the loose box towards the target's centre.
+  const Box moved = RecentreOnDepth(depth, loose, g);
+  EXPECT_LT(moved.CenterX(), loose.CenterX());
+  EXPECT_LT(std::abs(moved.CenterX() - (target.x + 20.0)),
+            std::abs(loose.CenterX() - (target.x + 20.0)));
+  // Nothing at the target's depth: no box.
+  EXPECT_FALSE(TightenToDepth(Flat(5000), loose, g).has_value());
+}
+
+TEST(DepthModelTest, Histogram) {
+  cv::Mat depth = Flat(3000);
+  depth(cv::Rect(100, 60, 50, 100)).setTo(1510);
+  depth(cv::Rect(150, 60, 10, 100)).setTo(0);  // missing
+  const DepthHistogram h = ComputeDepthHistogram(depth, Box{100, 60, 100, 100}, 50.0);
+  EXPECT_EQ(h.pixels, 10000);
+  EXPECT_EQ(h.valid, 9000);
+  EXPECT_EQ(std::accumulate(h.counts.begin(), h.counts.end(), 0), 9000);
+  EXPECT_DOUBLE_EQ(h.first_mm, 1500.0);
+  EXPECT_EQ(h.counts.front(), 5000);
+  EXPECT_EQ(h.counts.back(), 4000);
+  EXPECT_EQ(h.counts.size(), 31u);  // 1500 .. 3000 in bins of 50
+  EXPECT_THROW(ComputeDepthHistogram(depth, Box{0, 0, 10, 10}, 0.0), std::invalid_argument);
+  EXPECT_THROW(FitTargetDepth(cv::Mat(10, 10, CV_32FC1), Box{0, 0, 5, 5}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rgbd::tracking
