@@ -3,6 +3,7 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
 add_library(rgbd_ui
+  annotation_controller.cc
   frame_view.cc
   html_report.cc
   image_convert.cc

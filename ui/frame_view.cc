@@ -15,6 +15,14 @@ namespace {
 constexpr double kMinZoom = 0.05;
 constexpr double kMaxZoom = 40.0;
 constexpr int kLegendWidth = 18;
+// Handles are this many screen pixels from their centre, whatever the zoom.
+constexpr double kHandleRadius = 5.0;
+constexpr int kLeft = 1;
+constexpr int kRight = 2;
+constexpr int kTop = 4;
+constexpr int kBottom = 8;
+const QColor kEditColor(255, 210, 0);
+const QColor kProposalColor(255, 90, 255);
 
 }  // namespace
 
@@ -118,6 +126,46 @@ QPointF FrameView::WidgetToImage(const QPointF& widget_pos) const {
   return p;
 }
 
+QPointF FrameView::ImageToWidget(const QPointF& image_pos) const {
+  return image_pos * zoom_ + origin_;
+}
+
+void FrameView::SetEditable(bool editable) {
+  editable_ = editable;
+  if (!editable_) drag_ = Drag::kNone;
+}
+
+void FrameView::SetEditBox(std::optional<tracking::Box> box, bool proposal) {
+  edit_box_ = box;
+  edit_is_proposal_ = proposal;
+  drag_ = Drag::kNone;
+  update();
+}
+
+std::vector<std::pair<QPointF, int>> FrameView::Handles(const tracking::Box& b) const {
+  const double cx = b.CenterX();
+  const double cy = b.CenterY();
+  return {{{b.x, b.y}, kLeft | kTop},           {{cx, b.y}, kTop},
+          {{b.Right(), b.y}, kRight | kTop},    {{b.Right(), cy}, kRight},
+          {{b.Right(), b.Bottom()}, kRight | kBottom}, {{cx, b.Bottom()}, kBottom},
+          {{b.x, b.Bottom()}, kLeft | kBottom}, {{b.x, cy}, kLeft}};
+}
+
+std::optional<tracking::Box> FrameView::Normalized(double left, double top, double right,
+                                                   double bottom) const {
+  if (!frame_ || frame_->color.empty()) return std::nullopt;
+  if (left > right) std::swap(left, right);
+  if (top > bottom) std::swap(top, bottom);
+  const double cols = frame_->color.cols;
+  const double rows = frame_->color.rows;
+  left = std::clamp(std::round(left), 0.0, cols);
+  right = std::clamp(std::round(right), 0.0, cols);
+  top = std::clamp(std::round(top), 0.0, rows);
+  bottom = std::clamp(std::round(bottom), 0.0, rows);
+  if (right - left < 1.0 || bottom - top < 1.0) return std::nullopt;
+  return tracking::Box{left, top, right - left, bottom - top};
+}
+
 void FrameView::paintEvent(QPaintEvent* /*event*/) {
   QPainter painter(this);
   painter.fillRect(rect(), QColor(32, 32, 36));
@@ -135,7 +183,11 @@ void FrameView::paintEvent(QPaintEvent* /*event*/) {
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ < 1.0);
   painter.drawImage(QPointF(0, 0), image_);
   DrawOverlays(painter, 0.0);
-  if (mode_ == Mode::kSideBySide) DrawOverlays(painter, frame_->color.cols);
+  DrawEditBox(painter, 0.0);
+  if (mode_ == Mode::kSideBySide) {
+    DrawOverlays(painter, frame_->color.cols);
+    DrawEditBox(painter, frame_->color.cols);
+  }
   painter.restore();
   if (mode_ != Mode::kColor) DrawLegend(painter);
 }
@@ -159,6 +211,30 @@ void FrameView::DrawOverlays(QPainter& painter, double x_offset) const {
       painter.restore();
     }
   }
+}
+
+void FrameView::DrawEditBox(QPainter& painter, double x_offset) const {
+  if (!edit_box_) return;
+  const QColor color = edit_is_proposal_ && drag_ == Drag::kNone ? kProposalColor : kEditColor;
+  QPen pen(color);
+  pen.setCosmetic(true);
+  pen.setWidthF(2.0);
+  if (edit_is_proposal_ && drag_ == Drag::kNone) pen.setStyle(Qt::DashLine);
+  painter.setPen(pen);
+  painter.setBrush(Qt::NoBrush);
+  const tracking::Box& b = *edit_box_;
+  painter.drawRect(QRectF(b.x + x_offset, b.y, b.w, b.h));
+  // Handles keep their screen size whatever the zoom.
+  painter.save();
+  painter.resetTransform();
+  painter.setPen(QPen(Qt::black, 1.0));
+  painter.setBrush(color);
+  for (const auto& [at, edges] : Handles(b)) {
+    const QPointF w = (at + QPointF(x_offset, 0)) * zoom_ + origin_;
+    painter.drawRect(QRectF(w.x() - kHandleRadius + 1, w.y() - kHandleRadius + 1,
+                            2 * kHandleRadius - 2, 2 * kHandleRadius - 2));
+  }
+  painter.restore();
 }
 
 void FrameView::DrawLegend(QPainter& painter) const {
@@ -211,6 +287,29 @@ void FrameView::mousePressEvent(QMouseEvent* event) {
     event->accept();
     return;
   }
+  if (event->button() == Qt::LeftButton && editable_ && frame_ && !frame_->color.empty()) {
+    const QPointF p = WidgetToImage(event->pos());
+    const double tolerance = kHandleRadius / zoom_;
+    drag_original_ = edit_box_;
+    drag_start_ = p;
+    drag_ = Drag::kDraw;
+    if (edit_box_) {
+      for (const auto& [at, edges] : Handles(*edit_box_)) {
+        if (std::abs(p.x() - at.x()) <= tolerance && std::abs(p.y() - at.y()) <= tolerance) {
+          drag_ = Drag::kResize;
+          drag_edges_ = edges;
+          break;
+        }
+      }
+      const tracking::Box& b = *edit_box_;
+      if (drag_ == Drag::kDraw && p.x() > b.x && p.x() < b.Right() && p.y() > b.y &&
+          p.y() < b.Bottom()) {
+        drag_ = Drag::kMove;
+      }
+    }
+    event->accept();
+    return;
+  }
   QWidget::mousePressEvent(event);
 }
 
@@ -223,6 +322,7 @@ void FrameView::mouseMoveEvent(QMouseEvent* event) {
   }
   if (!frame_ || frame_->color.empty()) return;
   const QPointF p = WidgetToImage(event->pos());
+  if (drag_ != Drag::kNone) UpdateDrag(p);
   const int col = static_cast<int>(std::floor(p.x()));
   const int row = static_cast<int>(std::floor(p.y()));
   const bool inside = col >= 0 && row >= 0 && col < frame_->color.cols && row < frame_->color.rows;
@@ -231,10 +331,46 @@ void FrameView::mouseMoveEvent(QMouseEvent* event) {
   emit cursorMoved(p, depth, inside);
 }
 
+void FrameView::UpdateDrag(const QPointF& p) {
+  if (!frame_ || frame_->color.empty()) return;
+  const QPointF d = p - drag_start_;
+  if (drag_ == Drag::kDraw) {
+    edit_box_ = Normalized(drag_start_.x(), drag_start_.y(), p.x(), p.y());
+  } else if (drag_original_) {
+    const tracking::Box& o = *drag_original_;
+    if (drag_ == Drag::kMove) {
+      // Keeps its size: slides along the border instead of shrinking.
+      const double x = std::clamp(std::round(o.x + d.x()), 0.0,
+                                  std::max(0.0, frame_->color.cols - o.w));
+      const double y = std::clamp(std::round(o.y + d.y()), 0.0,
+                                  std::max(0.0, frame_->color.rows - o.h));
+      edit_box_ = tracking::Box{x, y, o.w, o.h};
+    } else {
+      const auto moved = Normalized(o.x + (drag_edges_ & kLeft ? d.x() : 0.0),
+                                    o.y + (drag_edges_ & kTop ? d.y() : 0.0),
+                                    o.Right() + (drag_edges_ & kRight ? d.x() : 0.0),
+                                    o.Bottom() + (drag_edges_ & kBottom ? d.y() : 0.0));
+      if (moved) edit_box_ = moved;
+    }
+  }
+  update();
+}
+
 void FrameView::mouseReleaseEvent(QMouseEvent* event) {
   if (panning_) {
     panning_ = false;
     unsetCursor();
+    event->accept();
+    return;
+  }
+  if (drag_ != Drag::kNone && event->button() == Qt::LeftButton) {
+    UpdateDrag(WidgetToImage(event->pos()));  // the release ends where it is
+    drag_ = Drag::kNone;
+    const std::optional<tracking::Box> edited = edit_box_;
+    // The owner answers with SetEditBox; until then the view shows the old box.
+    edit_box_ = drag_original_;
+    update();
+    if (edited && edited != drag_original_) emit boxEdited(*edited);
     event->accept();
     return;
   }

@@ -6,6 +6,7 @@
 #include <QString>
 #include <QWidget>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "tracking/box.h"
@@ -25,6 +26,13 @@ struct BoxOverlay {
 // Shows one RGBD frame as colour, colour-mapped depth, a blend of both, or
 // both side by side; zooms with the wheel about the cursor, pans with the
 // middle or right button, and reports the pixel and depth under the cursor.
+//
+// When editable, it also edits one box, the current frame's annotation: a
+// left drag on empty space draws a new box, a drag inside the box moves it
+// and a drag on one of its 8 handles resizes it. The view only shows the
+// drag; each finished drag is reported once by boxEdited() (in image
+// coordinates, whole pixels, inside the image) and the owner decides what to
+// keep by calling SetEditBox.
 class FrameView : public QWidget {
   Q_OBJECT
 
@@ -50,11 +58,24 @@ class FrameView : public QWidget {
   // Maps a widget position to image coordinates of the colour frame; in
   // side-by-side mode both halves map onto the same image.
   QPointF WidgetToImage(const QPointF& widget_pos) const;
+  // The inverse of WidgetToImage (onto the left half side by side).
+  QPointF ImageToWidget(const QPointF& image_pos) const;
+
+  // Whether left drags edit the box (off by default: nothing to annotate).
+  void SetEditable(bool editable);
+  bool editable() const { return editable_; }
+  // The box being edited, drawn with its handles; dashed in the proposal
+  // colour when it is a tracker's proposal nobody has reviewed. None: the
+  // frame has no box, and a drag draws one.
+  void SetEditBox(std::optional<tracking::Box> box, bool proposal = false);
+  const std::optional<tracking::Box>& editBox() const { return edit_box_; }
 
  signals:
   // The image position under the cursor and the depth there in mm (0 when
   // missing); `inside` is false when the cursor left the image.
   void cursorMoved(QPointF image_pos, int depth_mm, bool inside);
+  // A mouse edit (draw, move or resize) finished with `box`.
+  void boxEdited(tracking::Box box);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -70,6 +91,15 @@ class FrameView : public QWidget {
   QSize ContentSize() const;  // image size, doubled in width side by side
   void DrawLegend(QPainter& painter) const;
   void DrawOverlays(QPainter& painter, double x_offset) const;
+  void DrawEditBox(QPainter& painter, double x_offset) const;
+  // Follows a left drag to image position `p`.
+  void UpdateDrag(const QPointF& p);
+  // Handle positions in image coordinates, with the edges each one moves.
+  std::vector<std::pair<QPointF, int>> Handles(const tracking::Box& box) const;
+  // The box with corners at whole pixels, inside the image; none when it has
+  // no area left.
+  std::optional<tracking::Box> Normalized(double left, double top, double right,
+                                          double bottom) const;
 
   std::shared_ptr<const tracking::RgbdFrame> frame_;
   QString message_;
@@ -84,6 +114,15 @@ class FrameView : public QWidget {
   bool fit_ = true;
   bool panning_ = false;
   QPointF pan_start_;
+
+  enum class Drag { kNone, kDraw, kMove, kResize };
+  bool editable_ = false;
+  std::optional<tracking::Box> edit_box_;
+  bool edit_is_proposal_ = false;
+  Drag drag_ = Drag::kNone;
+  int drag_edges_ = 0;              // kLeft | kRight | ... for a resize
+  QPointF drag_start_;              // image position where the drag began
+  std::optional<tracking::Box> drag_original_;  // the box before the drag
 };
 
 }  // namespace rgbd::ui

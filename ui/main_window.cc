@@ -20,9 +20,13 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <filesystem>
+#include <functional>
 
+#include "annotation/annotation_io.h"
+#include "annotation/export.h"
 #include "tracking/logging.h"
 #include "tracking/synth_suite.h"
+#include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/log_panel.h"
@@ -40,6 +44,7 @@ const char* const kRecentKey = "recentSequences";
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       controller_(new SequenceController(this)),
+      annotation_(new AnnotationController(controller_, this)),
       jobs_(new JobRunner(this)),
       view_(new FrameView(this)),
       log_(new LogPanel(this)) {
@@ -74,6 +79,22 @@ MainWindow::MainWindow(QWidget* parent)
   connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);
   connect(controller_, &SequenceController::frameChanged, this, &MainWindow::OnFrameChanged);
   connect(view_, &FrameView::cursorMoved, this, &MainWindow::OnCursorMoved);
+  connect(view_, &FrameView::boxEdited, annotation_, &AnnotationController::SetBox);
+  connect(annotation_, &AnnotationController::sessionChanged, this, [this] {
+    view_->SetEditable(annotation_->session() != nullptr);
+    RefreshAnnotation();
+    UpdateTitle();
+  });
+  connect(annotation_, &AnnotationController::annotationChanged, this,
+          [this](int first, int last) {
+            const int index = controller_->index();
+            if (index >= first && index <= last) RefreshAnnotation();
+            undo_->setEnabled(annotation_->session()->CanUndo());
+            redo_->setEnabled(annotation_->session()->CanRedo());
+          });
+  connect(annotation_, &AnnotationController::dirtyChanged, this, &MainWindow::UpdateTitle);
+  connect(annotation_, &AnnotationController::failed, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 10000); });
 }
 
 MainWindow::~MainWindow() = default;
@@ -91,9 +112,13 @@ void MainWindow::BuildNavigationBar() {
   slider_->setEnabled(false);
   frame_label_ = new QLabel(tr("frame – / –"), bar);
   frame_label_->setMinimumWidth(140);
+  annotation_label_ = new QLabel(bar);
+  annotation_label_->setObjectName("annotationLabel");
+  annotation_label_->setMinimumWidth(220);
   layout->addWidget(play);
   layout->addWidget(slider_, 1);
   layout->addWidget(frame_label_);
+  layout->addWidget(annotation_label_);
   centralWidget()->layout()->addWidget(bar);
 
   connect(slider_, &QSlider::valueChanged, controller_, &SequenceController::SetIndex);
@@ -110,6 +135,10 @@ void MainWindow::BuildActions() {
   open->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &Recent"));
   RebuildRecentMenu();
+  file->addSeparator();
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QMenu* annotate = menuBar()->addMenu(tr("&Annotate"));
+  BuildAnnotationActions(file, edit, annotate);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -153,6 +182,10 @@ void MainWindow::BuildActions() {
     action->setShortcut(QKeySequence(s.key));
     action->setAutoRepeat(true);  // holding F or D plays through the sequence
     const int delta = s.delta;
+    if (delta == 1) {  // one frame forward also asks the tracker for a proposal
+      connect(action, &QAction::triggered, annotation_, &AnnotationController::StepForward);
+      continue;
+    }
     connect(action, &QAction::triggered, controller_, [this, delta] { controller_->Step(delta); });
   }
   QAction* first = navigate->addAction(tr("&First Frame"), controller_,
@@ -176,7 +209,105 @@ void MainWindow::BuildActions() {
   });
 
   // Shortcuts act on the whole window, whichever child has the focus.
-  for (QMenu* menu : {file, view, navigate, help}) addActions(menu->actions());
+  for (QMenu* menu : {file, edit, annotate, view, navigate, help}) addActions(menu->actions());
+}
+
+void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate) {
+  using annotation::Visibility;
+  QAction* save = file->addAction(tr("&Save Annotation"), annotation_, &AnnotationController::Save);
+  save->setShortcut(QKeySequence::Save);
+  QMenu* exports = file->addMenu(tr("&Export Ground Truth"));
+  for (const annotation::GroundTruthFormat format : annotation::AllGroundTruthFormats()) {
+    const QString name = annotation::ToString(format);
+    exports->addAction(name.toUpper() + tr("…"), this, [this, name] { ShowExportDialog(name); });
+  }
+
+  undo_ = edit->addAction(tr("&Undo"), annotation_, &AnnotationController::Undo);
+  undo_->setShortcut(QKeySequence("Ctrl+Z"));
+  undo_->setEnabled(false);
+  redo_ = edit->addAction(tr("&Redo"), annotation_, &AnnotationController::Redo);
+  redo_->setShortcut(QKeySequence("Ctrl+Shift+Z"));
+  redo_->setEnabled(false);
+
+  // CVAT's keys where it has one (DESIGN.md section 6).
+  const struct {
+    const char* text;
+    const char* key;
+    std::function<void()> run;
+  } kEdits[] = {
+      {"Fully &Occluded (no box)", "Q",
+       [this] { annotation_->SetNoBox(Visibility::kFullyOccluded); }},
+      {"Out of &View (no box)", "O", [this] { annotation_->SetNoBox(Visibility::kOutOfView); }},
+      {"&Partly Occluded", "P", [this] { annotation_->TogglePartlyOccluded(); }},
+      {"&Keyframe", "K", [this] { annotation_->ToggleKeyframe(); }},
+      {"&Clear Frame", "Del", [this] { annotation_->ClearFrame(); }},
+  };
+  for (const auto& e : kEdits) {
+    QAction* action = annotate->addAction(tr(e.text), annotation_, e.run);
+    action->setShortcut(QKeySequence(e.key));
+  }
+  QAction* accept = annotate->addAction(tr("&Accept Proposal"), annotation_,
+                                        &AnnotationController::AcceptProposal);
+  accept->setShortcuts({QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
+  annotate->addSeparator();
+  const struct {
+    const char* text;
+    const char* key;
+    int dx;
+    int dy;
+  } kNudges[] = {{"Nudge Left", "Left", -1, 0},        {"Nudge Right", "Right", 1, 0},
+                 {"Nudge Up", "Up", 0, -1},            {"Nudge Down", "Down", 0, 1},
+                 {"Nudge Left 10", "Shift+Left", -10, 0}, {"Nudge Right 10", "Shift+Right", 10, 0},
+                 {"Nudge Up 10", "Shift+Up", 0, -10},  {"Nudge Down 10", "Shift+Down", 0, 10}};
+  for (const auto& n : kNudges) {
+    const int dx = n.dx;
+    const int dy = n.dy;
+    QAction* action = annotate->addAction(tr(n.text), annotation_,
+                                          [this, dx, dy] { annotation_->Nudge(dx, dy); });
+    action->setShortcut(QKeySequence(n.key));
+    action->setAutoRepeat(true);
+  }
+}
+
+void MainWindow::ShowExportDialog(const QString& format) {
+  const auto parsed = annotation::ParseGroundTruthFormat(format.toStdString());
+  if (!parsed || !annotation_->session()) return;
+  const QString dir = QFileDialog::getExistingDirectory(
+      this, tr("Export %1 ground truth into").arg(format.toUpper()), controller_->directory());
+  if (dir.isEmpty()) return;
+  if (annotation_->Export(*parsed, dir.toStdString())) {
+    statusBar()->showMessage(tr("Exported %1 ground truth to %2").arg(format.toUpper(), dir),
+                             10000);
+  } else {
+    ShowError(tr("Export failed"), annotation_->error());
+  }
+}
+
+void MainWindow::UpdateTitle() {
+  if (!controller_->IsOpen()) {
+    setWindowTitle(tr("rgbdtrack annotator"));
+    return;
+  }
+  const QString name = QString::fromStdString(controller_->sequence()->Name());
+  setWindowTitle(tr("%1%2 – rgbdtrack annotator").arg(name, annotation_->IsDirty() ? "*" : ""));
+}
+
+void MainWindow::RefreshAnnotation() {
+  const annotation::FrameAnnotation* current = annotation_->Current();
+  if (!current) {
+    view_->SetEditBox(std::nullopt);
+    annotation_label_->setText(annotation_->session() ? QString() : tr("no annotation"));
+    return;
+  }
+  const bool proposal = current->provenance == annotation::Provenance::kUnreviewedProposal ||
+                        current->provenance == annotation::Provenance::kInterpolated;
+  view_->SetEditBox(current->box, proposal);
+  QString text = current->IsAnnotated() ? QString(annotation::ToString(current->visibility))
+                                        : tr("not annotated");
+  if (current->IsAnnotated()) text += QString(" · ") + annotation::ToString(current->provenance);
+  if (current->HasConfidence()) text += tr(" %1").arg(current->confidence, 0, 'f', 2);
+  if (current->keyframe) text += tr(" · keyframe");
+  annotation_label_->setText(text);
 }
 
 void MainWindow::ShowShortcuts() {
@@ -273,7 +404,7 @@ void MainWindow::RebuildRecentMenu() {
 
 void MainWindow::OnOpened() {
   const tracking::SequenceInfo& info = controller_->sequence()->Info();
-  setWindowTitle(tr("%1 – rgbdtrack annotator").arg(QString::fromStdString(info.name)));
+  UpdateTitle();
   sequence_label_->setText(tr("%1 · %2 · %3 frames · %4×%5")
                                .arg(QString::fromStdString(info.name),
                                     tracking::ToString(info.format))
@@ -301,10 +432,13 @@ void MainWindow::OnFrameChanged(int index) {
   view_->SetFrame(frame);
   std::vector<BoxOverlay> overlays;
   const auto& truth = controller_->sequence()->Info().ground_truth;
-  if (index < static_cast<int>(truth.size()) && truth[index]) {
+  // With an annotation open the ground truth is its starting point, not a
+  // second box to draw.
+  if (!annotation_->session() && index < static_cast<int>(truth.size()) && truth[index]) {
     overlays.push_back({*truth[index], QColor(80, 230, 80), tr("ground truth"), false});
   }
   view_->SetOverlays(std::move(overlays));
+  RefreshAnnotation();
 }
 
 void MainWindow::OnCursorMoved(QPointF image_pos, int depth_mm, bool inside) {
@@ -341,6 +475,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::closeEvent(QCloseEvent* event) {
   jobs_->Cancel();
   controller_->SetPlaying(false);
+  // Nothing is lost either way (the journal holds the changes), so no question.
+  if (annotation_->IsDirty()) annotation_->Save();
   event->accept();
 }
 

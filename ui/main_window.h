@@ -7,6 +7,7 @@
 
 namespace rgbd::ui {
 
+class AnnotationController;
 class FrameView;
 class JobRunner;
 class LogPanel;
@@ -29,6 +30,7 @@ class MainWindow : public QMainWindow {
   void OpenDemo(const QString& dir);
 
   SequenceController* controller() const { return controller_; }
+  AnnotationController* annotation() const { return annotation_; }
   FrameView* frameView() const { return view_; }
   JobRunner* jobs() const { return jobs_; }
   QStringList recentSequences() const;
@@ -41,6 +43,11 @@ class MainWindow : public QMainWindow {
  private:
   void BuildActions();
   void BuildNavigationBar();
+  void BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate);
+  void ShowExportDialog(const QString& format);
+  // Shows the current frame's annotation in the view and the labels.
+  void RefreshAnnotation();
+  void UpdateTitle();
   void ShowOpenDialog();
   void RebuildRecentMenu();
   void AddRecent(const QString& dir);
@@ -51,11 +58,15 @@ class MainWindow : public QMainWindow {
   void ShowError(const QString& title, const QString& message);
 
   SequenceController* controller_;
+  AnnotationController* annotation_;
   JobRunner* jobs_;
   FrameView* view_;
   LogPanel* log_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
+  QLabel* annotation_label_ = nullptr;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
   QLabel* cursor_label_ = nullptr;
   QLabel* sequence_label_ = nullptr;
   QMenu* recent_menu_ = nullptr;

@@ -1,0 +1,318 @@
+#include "ui/annotation_controller.h"
+
+#include <QGuiApplication>
+#include <QMessageBox>
+#include <QSettings>
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+#include "annotation/annotation_io.h"
+#include "annotation/journal.h"
+#include "tracking/logging.h"
+#include "ui/sequence_controller.h"
+
+namespace rgbd::ui {
+namespace {
+
+using annotation::FrameAnnotation;
+using annotation::Provenance;
+using annotation::Visibility;
+
+const char* const kTrackerKey = "annotation/tracker";
+
+// Nobody can answer a dialog: tests, CI, a headless run.
+bool NonInteractive() {
+  return qEnvironmentVariableIsSet("CI") ||
+         QGuiApplication::platformName() == QLatin1String("offscreen") ||
+         QGuiApplication::platformName() == QLatin1String("minimal");
+}
+
+}  // namespace
+
+AnnotationController::AnnotationController(SequenceController* sequence, QObject* parent)
+    : QObject(parent),
+      sequence_(sequence),
+      tracker_name_(QSettings().value(kTrackerKey, "kcf").toString().toStdString()) {
+  connect(sequence_, &SequenceController::opened, this, &AnnotationController::OnOpened);
+  connect(sequence_, &SequenceController::closed, this, &AnnotationController::OnClosed);
+}
+
+AnnotationController::~AnnotationController() = default;
+
+std::filesystem::path AnnotationController::file() const {
+  return session_ ? session_->file() : std::filesystem::path();
+}
+
+const FrameAnnotation* AnnotationController::Current() const {
+  if (!session_) return nullptr;
+  const int index = sequence_->index();
+  if (index < 0 || index >= session_->Length()) return nullptr;
+  return &session_->At(index);
+}
+
+void AnnotationController::SetTrackerName(const std::string& name) {
+  tracker_name_ = name;
+  tracker_.reset();
+  tracker_frame_ = -1;
+}
+
+bool AnnotationController::AskToRecover(const annotation::Recovery& recovery) const {
+  if (recovery_prompt_) return recovery_prompt_(recovery);
+  if (NonInteractive()) return true;
+  const auto answer = QMessageBox::question(
+      nullptr,
+      tr("Recover unsaved annotation"),
+      tr("The annotation of this sequence has %1 unsaved change(s) from a session that "
+         "ended without saving. Recover them?\n\nNo keeps them aside in a file and "
+         "starts "
+         "from the last save.")
+          .arg(recovery.entries_replayed),
+      QMessageBox::Yes | QMessageBox::No,
+      QMessageBox::Yes);
+  return answer == QMessageBox::Yes;
+}
+
+void AnnotationController::OnOpened() {
+  OnClosed();
+  const tracking::SequenceInfo& info = sequence_->sequence()->Info();
+  const std::filesystem::path file =
+      info.dir / (info.name + annotation::kAnnotationFileExtension);
+  try {
+    if (annotation::HasJournal(file)) {
+      bool recover = true;
+      try {
+        recover = AskToRecover(annotation::Recover(file));
+      } catch (const std::exception& e) {
+        // A damaged journal: keep it aside and start from the saved file.
+        tracking::LogWarning(std::string("Journal not recovered: ") + e.what());
+        recover = false;
+      }
+      if (!recover) {
+        if (auto aside = annotation::SetJournalAside(file)) {
+          tracking::LogInfo("Unsaved changes kept in " + aside->string());
+        }
+      }
+    }
+    if (!std::filesystem::exists(file) && !annotation::HasJournal(file) &&
+        !info.ground_truth.empty()) {
+      // The ground truth is the starting annotation, saved as the file at once
+      // so that every edit from here on is journaled.
+      auto session = std::make_unique<annotation::AnnotationSession>(
+          annotation::AnnotationTrack::FromGroundTruth(info.ground_truth, info.Length()));
+      session->SaveAs(file);
+      session_ = std::move(session);
+      tracking::LogInfo("Annotation started from the ground truth: " + file.string());
+    } else {
+      annotation::Recovery recovery;
+      session_ = std::make_unique<annotation::AnnotationSession>(
+          annotation::AnnotationSession::Open(file, info.Length(), &recovery));
+      if (recovery.journal_found) {
+        tracking::LogInfo("Recovered " + std::to_string(recovery.entries_replayed) +
+                          " unsaved change(s) of " + file.string());
+      }
+    }
+  } catch (const std::exception& e) {
+    session_.reset();
+    Fail(QString::fromStdString(e.what()));
+  }
+  if (session_) {
+    session_->AddChangeListener([this](int first, int last) {
+      emit annotationChanged(first, last);
+      if (session_->IsDirty() != last_dirty_) {
+        last_dirty_ = session_->IsDirty();
+        emit dirtyChanged(last_dirty_);
+      }
+    });
+    last_dirty_ = session_->IsDirty();
+  }
+  emit sessionChanged();
+  emit dirtyChanged(IsDirty());
+}
+
+void AnnotationController::OnClosed() {
+  tracker_.reset();
+  tracker_frame_ = -1;
+  tracker_box_.reset();
+  if (!session_) return;
+  if (session_->IsDirty()) Save();  // the journal has the changes if this fails
+  session_.reset();
+  last_dirty_ = false;
+  emit sessionChanged();
+}
+
+bool AnnotationController::Fail(const QString& message) {
+  error_ = message;
+  tracking::LogError(message.toStdString());
+  emit failed(message);
+  return false;
+}
+
+bool AnnotationController::Set(const FrameAnnotation& annotation) {
+  if (!Current()) return false;
+  try {
+    return session_->SetFrame(sequence_->index(), annotation);
+  } catch (const std::exception& e) {
+    return Fail(QString::fromStdString(e.what()));
+  }
+}
+
+bool AnnotationController::SetBox(const tracking::Box& box) {
+  const FrameAnnotation* current = Current();
+  if (!current || !box.IsValid()) return false;
+  FrameAnnotation a;
+  a.box = box;
+  a.visibility = current->visibility == Visibility::kPartlyOccluded
+                     ? Visibility::kPartlyOccluded
+                     : Visibility::kVisible;
+  a.provenance = Provenance::kManual;
+  a.keyframe = current->keyframe;
+  return Set(a);
+}
+
+bool AnnotationController::Nudge(int dx, int dy) {
+  const FrameAnnotation* current = Current();
+  if (!current || !current->box) return false;
+  tracking::Box box = *current->box;
+  const auto frame = sequence_->frame();
+  double max_x = box.x + dx;
+  double max_y = box.y + dy;
+  if (frame && !frame->color.empty()) {
+    max_x = std::max(0.0, frame->color.cols - box.w);
+    max_y = std::max(0.0, frame->color.rows - box.h);
+  }
+  box.x = std::clamp(box.x + dx, 0.0, max_x);
+  box.y = std::clamp(box.y + dy, 0.0, max_y);
+  return SetBox(box);
+}
+
+bool AnnotationController::SetNoBox(Visibility visibility) {
+  const FrameAnnotation* current = Current();
+  if (!current || annotation::HasBox(visibility)) return false;
+  FrameAnnotation a;
+  a.visibility = visibility;
+  a.provenance = Provenance::kManual;
+  a.keyframe = current->keyframe;
+  return Set(a);
+}
+
+bool AnnotationController::TogglePartlyOccluded() {
+  const FrameAnnotation* current = Current();
+  if (!current || !current->box) return false;
+  FrameAnnotation a = *current;
+  a.visibility = a.visibility == Visibility::kPartlyOccluded
+                     ? Visibility::kVisible
+                     : Visibility::kPartlyOccluded;
+  a.provenance = Provenance::kManual;  // a person looked at the frame
+  a.confidence = annotation::kNoConfidence;
+  return Set(a);
+}
+
+bool AnnotationController::ToggleKeyframe() {
+  const FrameAnnotation* current = Current();
+  if (!current) return false;
+  FrameAnnotation a = *current;
+  a.keyframe = !a.keyframe;
+  return Set(a);
+}
+
+bool AnnotationController::AcceptProposal() {
+  if (!Current()) return false;
+  const int index = sequence_->index();
+  return session_->AcceptProposals(index, index) > 0;
+}
+
+bool AnnotationController::ClearFrame() {
+  if (!Current()) return false;
+  try {
+    const int index = sequence_->index();
+    return session_->Clear(index, index);
+  } catch (const std::exception& e) {
+    return Fail(QString::fromStdString(e.what()));
+  }
+}
+
+bool AnnotationController::Undo() {
+  if (!session_) return false;
+  try {
+    return session_->Undo();
+  } catch (const std::exception& e) {
+    return Fail(QString::fromStdString(e.what()));
+  }
+}
+
+bool AnnotationController::Redo() {
+  if (!session_) return false;
+  try {
+    return session_->Redo();
+  } catch (const std::exception& e) {
+    return Fail(QString::fromStdString(e.what()));
+  }
+}
+
+bool AnnotationController::Save() {
+  if (!session_) return false;
+  try {
+    session_->Save();
+  } catch (const std::exception& e) {
+    return Fail(tr("Could not save the annotation (the unsaved changes are kept in the "
+                   "journal): %1")
+                    .arg(QString::fromStdString(e.what())));
+  }
+  if (last_dirty_) {
+    last_dirty_ = false;
+    emit dirtyChanged(false);
+  }
+  return true;
+}
+
+void AnnotationController::StepForward() {
+  const int from = sequence_->index();
+  sequence_->Step(1);
+  const int to = sequence_->index();
+  if (to == from + 1) Propose(from, to);
+}
+
+void AnnotationController::Propose(int from, int to) {
+  if (!session_ || to >= session_->Length()) return;
+  const FrameAnnotation& previous = session_->At(from);
+  if (!previous.IsAnnotated() || !previous.box || session_->At(to).IsConfirmed()) return;
+  try {
+    tracking::Sequence* sequence = sequence_->sequence();
+    if (!tracker_) tracker_ = tracking::CreateTracker(tracker_name_);
+    // Re-initialise only when the tracker was elsewhere or the box it left
+    // on the previous frame was corrected since.
+    if (tracker_frame_ != from || tracker_box_ != previous.box) {
+      tracker_->Init(*sequence->Frame(from), *previous.box);
+    }
+    const auto frame = sequence_->frame();
+    if (!frame) return;
+    const tracking::TrackResult result = tracker_->Update(*frame);
+    tracker_frame_ = to;
+    tracker_box_ = result.box;
+    session_->ApplyProposals(to, {result});
+  } catch (const std::exception& e) {
+    tracker_.reset();
+    tracker_frame_ = -1;
+    Fail(tr("No proposal: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+bool AnnotationController::Export(annotation::GroundTruthFormat format,
+                                  const std::filesystem::path& dir) {
+  if (!session_) return Fail(tr("No annotation to export."));
+  try {
+    annotation::ExportOptions options;
+    options.sequence_name = sequence_->sequence()->Name();
+    const auto files =
+        annotation::ExportGroundTruth(session_->track(), format, dir, options);
+    tracking::LogInfo("Exported " + std::string(annotation::ToString(format)) +
+                      " ground truth to " + dir.string() + " (" +
+                      std::to_string(files.size()) + " file(s))");
+    return true;
+  } catch (const std::exception& e) {
+    return Fail(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+}  // namespace rgbd::ui

@@ -1,0 +1,117 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "annotation/annotation_session.h"
+#include "annotation/export.h"
+#include "tracking/box.h"
+#include "tracking/tracker.h"
+
+namespace rgbd::ui {
+
+class SequenceController;
+
+// The annotation of the open sequence: Qt glue over one
+// annotation::AnnotationSession on `<seq dir>/<seq name>.rgbdann`, opened
+// (or created from the ground truth) whenever the sequence controller opens
+// a sequence. Every edit acts on the current frame and is one undo step;
+// changes are announced by annotationChanged(). Edits are refused (return
+// false) while no session is open. Errors never escape: they come back as
+// false and the message of error().
+class AnnotationController : public QObject {
+  Q_OBJECT
+
+ public:
+  // Decides whether to replay the journal an earlier session left behind.
+  using RecoveryPrompt = std::function<bool(const annotation::Recovery& recovery)>;
+
+  explicit AnnotationController(SequenceController* sequence, QObject* parent = nullptr);
+  ~AnnotationController() override;
+
+  // The session of the open sequence; null when none is open (no sequence,
+  // or its annotation file is damaged).
+  annotation::AnnotationSession* session() const { return session_.get(); }
+  // The annotation file of the open sequence (empty when none).
+  std::filesystem::path file() const;
+  bool IsDirty() const { return session_ && session_->IsDirty(); }
+  // The current frame's annotation; null when no session is open.
+  const annotation::FrameAnnotation* Current() const;
+
+  // Replaces the default prompt (a QMessageBox, or "recover" without asking
+  // when there is no one to ask: offscreen or under CI).
+  void SetRecoveryPrompt(RecoveryPrompt prompt) { recovery_prompt_ = std::move(prompt); }
+  // The tracker for proposals ("kcf" unless the setting annotation/tracker
+  // names another).
+  void SetTrackerName(const std::string& name);
+  const std::string& trackerName() const { return tracker_name_; }
+
+  // --- Edits of the current frame (each one undo step). ---
+
+  // A box drawn or corrected by hand: manual, visible (partly occluded when
+  // the frame was marked so); the keyframe flag is kept.
+  bool SetBox(const tracking::Box& box);
+  // Moves the box by whole pixels, staying inside the image.
+  bool Nudge(int dx, int dy);
+  // A manual frame without a box: kFullyOccluded or kOutOfView.
+  bool SetNoBox(annotation::Visibility visibility);
+  // Visible <-> partly occluded, for a frame with a box.
+  bool TogglePartlyOccluded();
+  bool ToggleKeyframe();
+  // Confirms the proposal on this frame.
+  bool AcceptProposal();
+  // Makes the frame not annotated.
+  bool ClearFrame();
+  bool Undo();
+  bool Redo();
+  // Saves atomically; false (with error()) when it fails, the journal then
+  // still holding the changes.
+  bool Save();
+
+  // Steps one frame forward; when the frame left has a box, the tracker
+  // proposes one for the new frame (unless it is confirmed). Synchronous: a
+  // single tracker step takes milliseconds.
+  void StepForward();
+
+  // Writes the annotation in `format` into `dir`; false with error() when it
+  // cannot.
+  bool Export(annotation::GroundTruthFormat format, const std::filesystem::path& dir);
+
+  // The message of the last failure.
+  const QString& error() const { return error_; }
+
+ signals:
+  // A session was opened (or none could be: session() is null).
+  void sessionChanged();
+  // Frames [first, last] changed; also after undo, redo and proposals.
+  void annotationChanged(int first, int last);
+  void dirtyChanged(bool dirty);
+  // Something failed; the text says what (for the log and the status bar).
+  void failed(const QString& message);
+
+ private:
+  void OnOpened();
+  void OnClosed();
+  bool Set(const annotation::FrameAnnotation& annotation);
+  bool Fail(const QString& message);
+  void Propose(int from, int to);
+  bool AskToRecover(const annotation::Recovery& recovery) const;
+
+  SequenceController* sequence_;
+  std::unique_ptr<annotation::AnnotationSession> session_;
+  RecoveryPrompt recovery_prompt_;
+  std::string tracker_name_;
+  std::unique_ptr<tracking::Tracker> tracker_;
+  // The frame the tracker last saw and the box it had there; a different box
+  // on that frame now (a correction) makes the next proposal re-initialise.
+  int tracker_frame_ = -1;
+  tracking::MaybeBox tracker_box_;
+  bool last_dirty_ = false;
+  QString error_;
+};
+
+}  // namespace rgbd::ui
