@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <vector>
 
 #include "annotation/annotation_io.h"
 #include "annotation/journal.h"
 #include "tracking/logging.h"
+#include "tracking/sequence.h"
+#include "ui/job_runner.h"
 #include "ui/sequence_controller.h"
 
 namespace rgbd::ui {
@@ -57,6 +60,17 @@ void AnnotationController::SetTrackerName(const std::string& name) {
   tracker_frame_ = -1;
 }
 
+void AnnotationController::SetTrackerFactory(TrackerFactory factory) {
+  tracker_factory_ = std::move(factory);
+  tracker_.reset();
+  tracker_frame_ = -1;
+}
+
+AnnotationController::TrackerFactory AnnotationController::Factory() const {
+  if (tracker_factory_) return tracker_factory_;
+  return [name = tracker_name_] { return tracking::CreateTracker(name); };
+}
+
 bool AnnotationController::AskToRecover(const annotation::Recovery& recovery) const {
   if (recovery_prompt_) return recovery_prompt_(recovery);
   if (NonInteractive()) return true;
@@ -75,6 +89,7 @@ bool AnnotationController::AskToRecover(const annotation::Recovery& recovery) co
 
 void AnnotationController::OnOpened() {
   OnClosed();
+  ++generation_;
   const tracking::SequenceInfo& info = sequence_->sequence()->Info();
   const std::filesystem::path file =
       info.dir / (info.name + annotation::kAnnotationFileExtension);
@@ -279,7 +294,7 @@ void AnnotationController::Propose(int from, int to) {
   if (!previous.IsAnnotated() || !previous.box || session_->At(to).IsConfirmed()) return;
   try {
     tracking::Sequence* sequence = sequence_->sequence();
-    if (!tracker_) tracker_ = tracking::CreateTracker(tracker_name_);
+    if (!tracker_) tracker_ = Factory()();
     // Re-initialise only when the tracker was elsewhere or the box it left
     // on the previous frame was corrected since.
     if (tracker_frame_ != from || tracker_box_ != previous.box) {
@@ -296,6 +311,68 @@ void AnnotationController::Propose(int from, int to) {
     tracker_frame_ = -1;
     Fail(tr("No proposal: %1").arg(QString::fromStdString(e.what())));
   }
+}
+
+bool AnnotationController::TrackForward(JobRunner* jobs) {
+  const FrameAnnotation* current = Current();
+  if (!current || !current->box)
+    return Fail(tr("Track forward needs a box on this frame."));
+  if (jobs->IsRunning()) return Fail(tr("Another job is running."));
+  const int from = sequence_->index();
+  // Stops before the first confirmed frame: from there the person's boxes lead.
+  int count = 0;
+  while (from + 1 + count < session_->Length() &&
+         !session_->At(from + 1 + count).IsConfirmed()) {
+    ++count;
+  }
+  if (count == 0) return Fail(tr("No frame to track: the next frame is confirmed."));
+  auto results = std::make_shared<std::vector<annotation::Proposal>>();
+  // The job reads the frames through its own sequence object: no cache is
+  // shared with the GUI thread, and closing the sequence cannot pull it away.
+  const tracking::SequenceInfo info = sequence_->sequence()->Info();
+  const tracking::Box box = *current->box;
+  const TrackerFactory factory = Factory();
+  JobRunner::Job job = [info, box, from, count, results, factory](
+                           const tracking::ProgressCallback& progress) {
+    tracking::Sequence sequence(info);
+    const std::unique_ptr<tracking::Tracker> tracker = factory();
+    tracker->Init(*sequence.Frame(from), box);
+    for (int k = 0; k < count; ++k) {
+      if (!progress(static_cast<double>(k) / count)) return;
+      const tracking::TrackResult result = tracker->Update(*sequence.Frame(from + 1 + k));
+      if (!result.box || result.confidence < kMinTrackConfidence) break;
+      results->push_back(result);
+    }
+    progress(1.0);
+  };
+  const int generation = generation_;
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(jobs,
+                        &JobRunner::finished,
+                        this,
+                        [this, connection, results, from, generation](
+                            bool /*ok*/, bool /*cancelled*/, const QString& error) {
+                          disconnect(*connection);
+                          if (!error.isEmpty())
+                            Fail(tr("Tracking stopped: %1").arg(error));
+                          const int proposed = static_cast<int>(results->size());
+                          if (session_ && generation == generation_ && proposed > 0) {
+                            try {
+                              session_->ApplyProposals(from + 1, *results);
+                            } catch (const std::exception& e) {
+                              Fail(QString::fromStdString(e.what()));
+                            }
+                            // The single-step tracker does not know where this one went.
+                            tracker_frame_ = -1;
+                            sequence_->SetIndex(from + proposed);
+                          }
+                          emit trackingFinished(proposed);
+                        });
+  if (!jobs->Start(tr("track forward"), std::move(job))) {
+    disconnect(*connection);
+    return Fail(tr("Another job is running."));
+  }
+  return true;
 }
 
 bool AnnotationController::Export(annotation::GroundTruthFormat format,

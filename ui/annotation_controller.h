@@ -14,7 +14,11 @@
 
 namespace rgbd::ui {
 
+class JobRunner;
 class SequenceController;
+
+// Track forward stops at the first proposal less sure than this.
+inline constexpr double kMinTrackConfidence = 0.3;
 
 // The annotation of the open sequence: Qt glue over one
 // annotation::AnnotationSession on `<seq dir>/<seq name>.rgbdann`, opened
@@ -29,6 +33,9 @@ class AnnotationController : public QObject {
  public:
   // Decides whether to replay the journal an earlier session left behind.
   using RecoveryPrompt = std::function<bool(const annotation::Recovery& recovery)>;
+  // Makes the tracker for proposals; called on the GUI thread and, for Track
+  // forward, on a worker thread.
+  using TrackerFactory = std::function<std::unique_ptr<tracking::Tracker>()>;
 
   explicit AnnotationController(SequenceController* sequence, QObject* parent = nullptr);
   ~AnnotationController() override;
@@ -49,6 +56,9 @@ class AnnotationController : public QObject {
   // names another).
   void SetTrackerName(const std::string& name);
   const std::string& trackerName() const { return tracker_name_; }
+  // Replaces the tracker (tests use one that moves the box predictably);
+  // null returns to CreateTracker(trackerName()).
+  void SetTrackerFactory(TrackerFactory factory);
 
   // --- Edits of the current frame (each one undo step). ---
 
@@ -76,6 +86,12 @@ class AnnotationController : public QObject {
   // proposes one for the new frame (unless it is confirmed). Synchronous: a
   // single tracker step takes milliseconds.
   void StepForward();
+  // Tracks from the current frame (which needs a box) frame after frame on a
+  // `jobs` job, off the GUI thread, until the end, a confirmed frame, a lost
+  // target, a confidence below kMinTrackConfidence or Cancel. The proposals
+  // are applied in one step (one undo) when the job ends, cancelled too, and
+  // the current frame moves to the last one. False when it cannot start.
+  bool TrackForward(JobRunner* jobs);
 
   // Writes the annotation in `format` into `dir`; false with error() when it
   // cannot.
@@ -92,6 +108,8 @@ class AnnotationController : public QObject {
   void dirtyChanged(bool dirty);
   // Something failed; the text says what (for the log and the status bar).
   void failed(const QString& message);
+  // A TrackForward job ended with `proposed` frames.
+  void trackingFinished(int proposed);
 
  private:
   void OnOpened();
@@ -100,17 +118,20 @@ class AnnotationController : public QObject {
   bool Fail(const QString& message);
   void Propose(int from, int to);
   bool AskToRecover(const annotation::Recovery& recovery) const;
+  TrackerFactory Factory() const;
 
   SequenceController* sequence_;
   std::unique_ptr<annotation::AnnotationSession> session_;
   RecoveryPrompt recovery_prompt_;
   std::string tracker_name_;
+  TrackerFactory tracker_factory_;
   std::unique_ptr<tracking::Tracker> tracker_;
   // The frame the tracker last saw and the box it had there; a different box
   // on that frame now (a correction) makes the next proposal re-initialise.
   int tracker_frame_ = -1;
   tracking::MaybeBox tracker_box_;
   bool last_dirty_ = false;
+  int generation_ = 0;  // counts sessions, so a late job result finds its own
   QString error_;
 };
 

@@ -249,6 +249,12 @@ void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotat
   QAction* accept = annotate->addAction(tr("&Accept Proposal"), annotation_,
                                         &AnnotationController::AcceptProposal);
   accept->setShortcuts({QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
+  QAction* track = annotate->addAction(tr("&Track Forward"), this, &MainWindow::TrackForward);
+  track->setShortcut(QKeySequence("T"));
+  connect(annotation_, &AnnotationController::trackingFinished, this, [this](int proposed) {
+    statusBar()->showMessage(tr("Tracked %n frame(s) forward; review the proposals.", "", proposed),
+                             10000);
+  });
   annotate->addSeparator();
   const struct {
     const char* text;
@@ -342,20 +348,11 @@ void MainWindow::OpenDemo(const QString& dir) {
   // its final name inside, as PTB names the ground truth after it.
   const std::filesystem::path target = dir.toStdString();
   const std::filesystem::path partial = target.parent_path() / ".partial" / target.filename();
-  auto* dialog = new QProgressDialog(tr("Rendering the demo sequence (first run only)…"),
-                                     tr("Cancel"), 0, 1000, this);
-  dialog->setWindowModality(Qt::WindowModal);
-  dialog->setMinimumDuration(0);
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(jobs_, &JobRunner::progressChanged, dialog,
-          [dialog](double f) { dialog->setValue(static_cast<int>(f * 1000)); });
-  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
   auto connection = std::make_shared<QMetaObject::Connection>();
   *connection = connect(jobs_, &JobRunner::finished, this,
-                        [this, dir, dialog, connection](bool ok, bool /*cancelled*/,
-                                                        const QString& error) {
+                        [this, dir, connection](bool ok, bool /*cancelled*/,
+                                                const QString& error) {
                           disconnect(*connection);
-                          dialog->close();
                           if (ok) {
                             OpenSequence(dir);
                           } else if (!error.isEmpty()) {
@@ -369,6 +366,30 @@ void MainWindow::OpenDemo(const QString& dir) {
     std::filesystem::rename(partial, target);
     std::filesystem::remove(partial.parent_path());
   });
+  ShowJobProgress(tr("Rendering the demo sequence (first run only)…"));
+}
+
+void MainWindow::ShowJobProgress(const QString& text) {
+  if (!jobs_->IsRunning()) return;
+  auto* dialog = new QProgressDialog(text, tr("Cancel"), 0, 1000, this);
+  dialog->setWindowModality(Qt::WindowModal);
+  dialog->setMinimumDuration(0);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(jobs_, &JobRunner::progressChanged, dialog,
+          [dialog](double f) { dialog->setValue(static_cast<int>(f * 1000)); });
+  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
+  // Closed on the first finished() after it opened: the one of its job.
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(jobs_, &JobRunner::finished, dialog, [this, dialog, connection] {
+    disconnect(*connection);
+    dialog->close();
+    // The keys go back to the window (not every platform does this itself).
+    if (isVisible()) activateWindow();
+  });
+}
+
+void MainWindow::TrackForward() {
+  if (annotation_->TrackForward(jobs_)) ShowJobProgress(tr("Tracking forward…"));
 }
 
 void MainWindow::ShowError(const QString& title, const QString& message) {

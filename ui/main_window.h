@@ -45,6 +45,10 @@ class MainWindow : public QMainWindow {
   void BuildNavigationBar();
   void BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate);
   void ShowExportDialog(const QString& format);
+  void TrackForward();
+  // A non-blocking progress dialog for the running job, with Cancel; it
+  // closes itself when the job ends.
+  void ShowJobProgress(const QString& text);
   // Shows the current frame's annotation in the view and the labels.
   void RefreshAnnotation();
   void UpdateTitle();

@@ -3,6 +3,8 @@
 // recovery of unsaved work.
 #include "ui/annotation_controller.h"
 
+#include <QAction>
+#include <QMenuBar>
 #include <QSignalSpy>
 
 #include <gtest/gtest.h>
@@ -10,15 +12,19 @@
 // the cursor, which the offscreen platform does not turn into events).
 #define QTEST_QPA_MOUSE_HANDLING
 #include <QTest>
+#include <atomic>
 #include <memory>
 
 #include "annotation/annotation_io.h"
 #include "annotation/journal.h"
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
+#include "tracking/tracker.h"
 #include "ui/frame_view.h"
+#include "ui/job_runner.h"
 #include "ui/main_window.h"
 #include "ui/sequence_controller.h"
+#include "ui/shortcuts_dialog.h"
 
 namespace rgbd::ui {
 namespace {
@@ -43,6 +49,30 @@ void ExpectBox(const tracking::MaybeBox& box, double x, double y, double w, doub
   EXPECT_NEAR(box->w, w, 1.0);
   EXPECT_NEAR(box->h, h, 1.0);
 }
+
+// Moves the box one pixel right a frame, each time less sure (0.8, 0.6, ...),
+// and counts its initialisations.
+class StepTracker : public tracking::Tracker {
+ public:
+  explicit StepTracker(std::shared_ptr<std::atomic<int>> inits)
+      : inits_(std::move(inits)) {}
+  std::string Name() const override { return "step"; }
+  void Init(const tracking::RgbdFrame& /*frame*/, const tracking::Box& box) override {
+    box_ = box;
+    confidence_ = 1.0;
+    ++*inits_;
+  }
+  tracking::TrackResult Update(const tracking::RgbdFrame& /*frame*/) override {
+    box_.x += 1;
+    confidence_ -= 0.2;
+    return {box_, confidence_};
+  }
+
+ private:
+  std::shared_ptr<std::atomic<int>> inits_;
+  tracking::Box box_;
+  double confidence_ = 1.0;
+};
 
 std::unique_ptr<MainWindow> ShownWindow() {
   auto window = std::make_unique<MainWindow>();
@@ -177,6 +207,89 @@ TEST_F(AnnotationControllerTest, DrawsMovesNudgesOccludesUndoesProposesSavesAndE
   }
   EXPECT_EQ(start, text.size()) << "the last line ends with a newline";
   EXPECT_EQ(lines, expected);
+}
+
+TEST_F(AnnotationControllerTest, StepsReinitialiseTheTrackerOnlyAfterACorrection) {
+  auto window = ShownWindow();
+  ASSERT_TRUE(window->OpenSequence(SeqDir()));
+  AnnotationController* annotation = window->annotation();
+  auto inits = std::make_shared<std::atomic<int>>(0);
+  annotation->SetTrackerFactory([inits] { return std::make_unique<StepTracker>(inits); });
+  annotation::AnnotationSession* session = annotation->session();
+  ASSERT_TRUE(session->Clear(1, 7));
+  FrameView* view = window->frameView();
+  QTest::keyClick(view, Qt::Key_F);
+  ExpectBox(session->At(1).box, 5, 5, 10, 8);
+  EXPECT_NEAR(session->At(1).confidence, 0.8, 1e-9);
+  EXPECT_EQ(inits->load(), 1);
+  // An unchanged proposal: the tracker goes on from where it is.
+  QTest::keyClick(view, Qt::Key_F);
+  ExpectBox(session->At(2).box, 6, 5, 10, 8);
+  EXPECT_EQ(inits->load(), 1);
+  // A correction: the next step starts again from the corrected box.
+  QTest::keyClick(view, Qt::Key_Right);
+  QTest::keyClick(view, Qt::Key_F);
+  EXPECT_EQ(inits->load(), 2);
+  ExpectBox(session->At(3).box, 8, 5, 10, 8);
+  EXPECT_EQ(session->At(2).provenance, Provenance::kManual);
+  EXPECT_EQ(session->At(3).provenance, Provenance::kUnreviewedProposal);
+  // A frame without a box proposes nothing.
+  QTest::keyClick(view, Qt::Key_Q);
+  QTest::keyClick(view, Qt::Key_F);
+  EXPECT_FALSE(session->At(4).IsAnnotated());
+}
+
+TEST_F(AnnotationControllerTest, TracksForwardOffTheGuiThreadUntilTheConfidenceDrops) {
+  auto window = ShownWindow();
+  ASSERT_TRUE(window->OpenSequence(SeqDir()));
+  AnnotationController* annotation = window->annotation();
+  auto inits = std::make_shared<std::atomic<int>>(0);
+  annotation->SetTrackerFactory([inits] { return std::make_unique<StepTracker>(inits); });
+  annotation::AnnotationSession* session = annotation->session();
+  ASSERT_TRUE(session->Clear(1, 7));
+  QSignalSpy finished(annotation, &AnnotationController::trackingFinished);
+  QSignalSpy changed(annotation, &AnnotationController::annotationChanged);
+  QTest::keyClick(window->frameView(), Qt::Key_T);
+  ASSERT_TRUE(window->jobs()->IsRunning() || finished.count() == 1);
+  ASSERT_TRUE(finished.count() == 1 || finished.wait(10000));
+  // 0.8, 0.6, 0.4 pass; 0.2 is below kMinTrackConfidence.
+  EXPECT_EQ(finished.at(0).at(0).toInt(), 3);
+  EXPECT_EQ(changed.count(), 1);  // one ApplyProposals
+  for (int i = 1; i <= 3; ++i) {
+    EXPECT_EQ(session->At(i).provenance, Provenance::kUnreviewedProposal) << i;
+    ExpectBox(session->At(i).box, 4 + i, 5, 10, 8);
+  }
+  EXPECT_FALSE(session->At(4).IsAnnotated());
+  EXPECT_EQ(window->controller()->index(), 3);
+  // The progress dialog is gone and the window has the keys again.
+  EXPECT_TRUE(QTest::qWaitForWindowActive(window.get()));
+  // One undo takes the whole run back.
+  QTest::keyClick(window->frameView(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(session->At(1).IsAnnotated());
+  EXPECT_FALSE(session->At(3).IsAnnotated());
+}
+
+TEST_F(AnnotationControllerTest, TheShortcutListNamesTheAnnotationKeys) {
+  auto window = ShownWindow();
+  QStringList keys;
+  for (QAction* action : window->actions()) keys << action->shortcut().toString();
+  for (const char* key : {"Q",
+                          "O",
+                          "P",
+                          "K",
+                          "T",
+                          "Return",
+                          "Del",
+                          "Ctrl+Z",
+                          "Ctrl+Shift+Z",
+                          "Ctrl+S",
+                          "Left",
+                          "Shift+Right"}) {
+    EXPECT_TRUE(keys.contains(key)) << key;
+  }
+  // Navigation and views (about 13) and the annotation keys (about 20).
+  ShortcutsDialog dialog(window->menuBar()->actions());
+  EXPECT_GE(dialog.rowCount(), 30);
 }
 
 TEST_F(AnnotationControllerTest, AClickWithoutADragChangesNothing) {
