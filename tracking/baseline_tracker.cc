@@ -104,6 +104,7 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   if (options_.use_depth_model && HasDepth(frame)) {
     state_.target = FitTargetDepth(frame.depth, box_, options_.depth);
   }
+  SetReference();
   state_.model_box = box_;
   state_.detector_confidence = 1.0;
   state_.flow_confidence = 1.0;
@@ -257,12 +258,16 @@ Box BaselineTracker::Reported(const RgbdFrame& frame, const Box& box) const {
 
 void BaselineTracker::UpdateModels(const RgbdFrame& frame, const DepthGaussian& followed) {
   if (options_.use_depth_model && HasDepth(frame) && state_.target.IsValid()) {
-    const DepthGaussian before = state_.target;
     state_.target = followed;
-    if (options_.scale_from_depth && followed.mean_mm != before.mean_mm) {
-      const double s = std::clamp(before.mean_mm / state_.target.mean_mm, 0.95, 1.05);
-      box_ = Box{box_.CenterX() - 0.5 * s * box_.w, box_.CenterY() - 0.5 * s * box_.h,
-                 s * box_.w, s * box_.h};
+    if (options_.scale_from_depth && reference_depth_mm_ > 0.0) {
+      // The size a rigid target would have at its new depth pulls the box's
+      // size (the detector and the flow already follow the size; this keeps
+      // their small errors from adding up).
+      const double expected = reference_depth_mm_ / state_.target.mean_mm;
+      const double k = options_.depth_scale_rate;
+      const double w = (1 - k) * box_.w + k * reference_size_.width * expected;
+      const double h = (1 - k) * box_.h + k * reference_size_.height * expected;
+      box_ = Box{box_.CenterX() - 0.5 * w, box_.CenterY() - 0.5 * h, w, h};
     }
   }
   target_area_ = box_.Area();
@@ -410,10 +415,16 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   state_.detector_confidence = recovered->detector;
   box_ = recovered->box;
   if (recovered_depth.IsValid()) state_.target = recovered_depth;
+  SetReference();
   if (depth && state_.target.IsValid()) {
     state_.occlusion_likelihood = OcclusionLikelihood(frame.depth, box_, state_.target);
   }
   return Output(Reported(frame, box_), recovered->detector);
+}
+
+void BaselineTracker::SetReference() {
+  reference_size_ = cv::Size2d(box_.w, box_.h);
+  reference_depth_mm_ = state_.target.IsValid() ? state_.target.mean_mm : 0.0;
 }
 
 std::unique_ptr<Tracker> CreateBaselineTracker(const std::string& variant) {

@@ -62,9 +62,9 @@ struct BaselineOptions {
   // Recovery: a candidate's area at least recover_min_area of the target's
   // area before the occlusion, at most recover_max_occluder_overlap of it
   // under the occluder's box, and c_d at least recover_min_confidence.
-  double recover_min_area = 0.35;
+  double recover_min_area = 0.25;
   double recover_max_occluder_overlap = 0.35;
-  double recover_min_confidence = 0.6;
+  double recover_min_confidence = 0.45;
   // When the best candidate's c_d is below redetect_confidence the detector
   // also searches the wider region of the occlusion state around the box.
   double redetect_confidence = 0.4;
@@ -82,9 +82,11 @@ struct BaselineOptions {
   bool adapt_box = false;
   double adapt_rate = 0.3;
   double tighten_context = 0.1;
-  // The box's size follows the target's depth (s = mu_before / mu_after)
-  // at each model update.
+  // At each model update the box's size moves depth_scale_rate of the way
+  // to the size the target had at the start (or at its last recovery) times
+  // mu_then / mu_now: a rigid target's size from its depth.
   bool scale_from_depth = true;
+  double depth_scale_rate = 0.2;
 
   bool Check() const;
 };
@@ -137,6 +139,8 @@ class BaselineTracker : public Tracker {
   std::vector<Candidate> SegmentationCandidates(const RgbdFrame& frame,
                                                 const cv::Rect& region) const;
   TrackResult Output(const Box& box, double confidence) const;
+  // Takes box_ and the target's depth as the reference of scale_from_depth.
+  void SetReference();
   // The box to report for the tracked `box` (see tighten_output).
   Box Reported(const RgbdFrame& frame, const Box& box) const;
 
@@ -146,6 +150,8 @@ class BaselineTracker : public Tracker {
   BaselineState state_;
   Box box_;                  // the target's box (the models' reference)
   double target_area_ = 0.0; // area before the occlusion
+  cv::Size2d reference_size_;
+  double reference_depth_mm_ = 0.0;
   int occluded_frames_ = 0;
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   int updates_ = 0;
