@@ -382,6 +382,7 @@ void MainWindow::ShowJobProgress(const QString& text) {
   auto connection = std::make_shared<QMetaObject::Connection>();
   *connection = connect(jobs_, &JobRunner::finished, dialog, [this, dialog, connection] {
     disconnect(*connection);
+    dialog->reset();  // stops its timer: it must not show itself again
     dialog->close();
     // The keys go back to the window (not every platform does this itself).
     if (isVisible()) activateWindow();

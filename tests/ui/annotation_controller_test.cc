@@ -11,6 +11,7 @@
 // Mouse moves as real events through the window (by default QTest only moves
 // the cursor, which the offscreen platform does not turn into events).
 #define QTEST_QPA_MOUSE_HANDLING
+#include <QApplication>
 #include <QTest>
 #include <atomic>
 #include <memory>
@@ -262,7 +263,13 @@ TEST_F(AnnotationControllerTest, TracksForwardOffTheGuiThreadUntilTheConfidenceD
   EXPECT_FALSE(session->At(4).IsAnnotated());
   EXPECT_EQ(window->controller()->index(), 3);
   // The progress dialog is gone and the window has the keys again.
-  EXPECT_TRUE(QTest::qWaitForWindowActive(window.get()));
+  MainWindow* main = window.get();
+  EXPECT_TRUE(QTest::qWaitFor(
+      [main] {
+        return QApplication::activeWindow() == main && QApplication::focusWidget() &&
+               QApplication::focusWidget()->window() == main;
+      },
+      5000));
   // One undo takes the whole run back.
   QTest::keyClick(window->frameView(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_FALSE(session->At(1).IsAnnotated());
