@@ -15,7 +15,7 @@
 namespace rgbd::tracking {
 namespace {
 
-constexpr int kFrames = 40;
+constexpr int kFrames = 150;  // the whole demo: walking, hidden, found again
 
 struct Clip {
   std::vector<RgbdFrame> frames;

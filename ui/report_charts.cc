@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QPainter>
 #include <QSvgGenerator>
+#include <QFont>
 #include <QtCharts/QBarCategoryAxis>
 #include <QtCharts/QBarSet>
 #include <QtCharts/QChart>
@@ -141,6 +142,13 @@ std::unique_ptr<QChart> MakeTypeErrorChart(const tracking::EvalReport& report,
   chart->addSeries(series);
   auto* x = new QBarCategoryAxis;
   x->append(names);
+  // Qt Charts cuts a name wider than its bar slot to "m...": smaller
+  // labels for many trackers.
+  if (names.size() > 6) {
+    QFont font = x->labelsFont();
+    font.setPointSizeF(std::max(5.0, font.pointSizeF() * 6.0 / names.size()));
+    x->setLabelsFont(font);
+  }
   auto* y = NewAxis("error rate", 0.0, std::min(1.0, std::ceil(highest * 10.0 + 0.5) / 10.0), 6);
   y->setLabelFormat("%.2f");
   chart->addAxis(x, Qt::AlignBottom);
