@@ -83,14 +83,14 @@ MainWindow::MainWindow(QWidget* parent)
   connect(annotation_, &AnnotationController::sessionChanged, this, [this] {
     view_->SetEditable(annotation_->session() != nullptr);
     RefreshAnnotation();
+    UpdateUndoActions();
     UpdateTitle();
   });
   connect(annotation_, &AnnotationController::annotationChanged, this,
           [this](int first, int last) {
             const int index = controller_->index();
             if (index >= first && index <= last) RefreshAnnotation();
-            undo_->setEnabled(annotation_->session()->CanUndo());
-            redo_->setEnabled(annotation_->session()->CanRedo());
+            UpdateUndoActions();
           });
   connect(annotation_, &AnnotationController::dirtyChanged, this, &MainWindow::UpdateTitle);
   connect(annotation_, &AnnotationController::failed, this,
@@ -287,6 +287,18 @@ void MainWindow::ShowExportDialog(const QString& format) {
   } else {
     ShowError(tr("Export failed"), annotation_->error());
   }
+}
+
+void MainWindow::UpdateUndoActions() {
+  const annotation::AnnotationSession* session = annotation_->session();
+  undo_->setEnabled(session && session->CanUndo());
+  redo_->setEnabled(session && session->CanRedo());
+  undo_->setText(session && session->CanUndo()
+                     ? tr("&Undo %1").arg(QString::fromStdString(session->UndoLabel()))
+                     : tr("&Undo"));
+  redo_->setText(session && session->CanRedo()
+                     ? tr("&Redo %1").arg(QString::fromStdString(session->RedoLabel()))
+                     : tr("&Redo"));
 }
 
 void MainWindow::UpdateTitle() {

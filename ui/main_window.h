@@ -52,6 +52,8 @@ class MainWindow : public QMainWindow {
   // Shows the current frame's annotation in the view and the labels.
   void RefreshAnnotation();
   void UpdateTitle();
+  // Enables Undo / Redo and names what they would undo / redo.
+  void UpdateUndoActions();
   void ShowOpenDialog();
   void RebuildRecentMenu();
   void AddRecent(const QString& dir);
