@@ -5,5 +5,6 @@ add_library(rgbd_annotation
   annotation_session.cc
   journal.cc
   export.cc
+  effort.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

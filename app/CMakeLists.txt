@@ -6,8 +6,9 @@ add_executable(rgbdtrack
   info_command.cc
   eval_command.cc
   track_command.cc
+  effort_command.cc
 )
-target_link_libraries(rgbdtrack PRIVATE rgbd_tracking CLI11::CLI11)
+target_link_libraries(rgbdtrack PRIVATE rgbd_tracking rgbd_annotation CLI11::CLI11)
 if(RGBD_BUILD_GUI)
   target_link_libraries(rgbdtrack PRIVATE rgbd_ui)
   target_compile_definitions(rgbdtrack PRIVATE RGBD_WITH_GUI=1)
