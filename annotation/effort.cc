@@ -45,9 +45,11 @@ EffortResult SimulateAnnotation(tracking::Tracker& tracker,
   session.SetFrame(0, Correction(truth[0]));
   tracker.Init(*sequence.Frame(0), *truth[0]);
   result.frames = 1;
+  bool tracking = true;  // false while the tracker refuses the last drawn box
   for (int i = 1; i < length; ++i) {
     const std::shared_ptr<const tracking::RgbdFrame> frame = sequence.Frame(i);
-    session.ApplyProposals(i, {tracker.Update(*frame)});
+    session.ApplyProposals(
+        i, {tracking ? tracker.Update(*frame) : tracking::TrackResult{std::nullopt, 0.0}});
     ++result.frames;
     if (Agrees(session.At(i).box, truth[i], options.accept_iou)) {
       session.AcceptProposals(i, i);
@@ -57,7 +59,16 @@ EffortResult SimulateAnnotation(tracking::Tracker& tracker,
       session.SetFrame(i, Correction(truth[i]));
       // A drawn box re-initialises the tracker; "fully occluded" leaves it
       // searching, as in the GUI.
-      if (truth[i]) tracker.Init(*frame, *truth[i]);
+      if (truth[i]) {
+        // A sliver of a target (a few pixels at the image border) can be too
+        // small for a tracker: it proposes nothing until the next drawn box.
+        try {
+          tracker.Init(*frame, *truth[i]);
+          tracking = true;
+        } catch (const std::invalid_argument&) {
+          tracking = false;
+        }
+      }
     }
     if (progress && !progress(static_cast<double>(i + 1) / length)) break;
   }

@@ -99,6 +99,15 @@ TEST_F(EffortTest, ARealTrackerAndBadInput) {
   EXPECT_EQ(r.corrections + r.accepted, 11);
   EXPECT_LE(r.corrections, 6) << "rgbdocc on the demo's first 12 frames";
 
+  // A correction the tracker refuses (a 2 x 3 sliver): no proposals until
+  // the next drawn box, and no error.
+  std::vector<MaybeBox> sliver = truth;
+  sliver[5] = Box{1, 1, 2, 3};
+  std::unique_ptr<tracking::Tracker> baseline = tracking::CreateTracker("rgbdocc");
+  const EffortResult with_sliver = SimulateAnnotation(*baseline, *sequence, sliver);
+  EXPECT_EQ(with_sliver.frames, 12);
+  EXPECT_GE(with_sliver.corrections, 2);  // the sliver, then the frame after it
+
   std::vector<MaybeBox> no_start = truth;
   no_start[0].reset();
   EXPECT_THROW(SimulateAnnotation(*tracker, *sequence, no_start), tracking::DataError);
