@@ -4,6 +4,7 @@ set(CMAKE_AUTORCC ON)
 
 add_library(rgbd_ui
   annotation_controller.cc
+  depth_histogram_panel.cc
   frame_view.cc
   html_report.cc
   image_convert.cc

@@ -322,7 +322,10 @@ void FrameView::mouseMoveEvent(QMouseEvent* event) {
   }
   if (!frame_ || frame_->color.empty()) return;
   const QPointF p = WidgetToImage(event->pos());
-  if (drag_ != Drag::kNone) UpdateDrag(p);
+  if (drag_ != Drag::kNone) {
+    UpdateDrag(p);
+    if (edit_box_) emit boxDragged(*edit_box_);
+  }
   const int col = static_cast<int>(std::floor(p.x()));
   const int row = static_cast<int>(std::floor(p.y()));
   const bool inside = col >= 0 && row >= 0 && col < frame_->color.cols && row < frame_->color.rows;

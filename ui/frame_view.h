@@ -76,6 +76,9 @@ class FrameView : public QWidget {
   void cursorMoved(QPointF image_pos, int depth_mm, bool inside);
   // A mouse edit (draw, move or resize) finished with `box`.
   void boxEdited(tracking::Box box);
+  // The box as it is being drawn, moved or resized, on every mouse move of
+  // a drag (for live feedback; boxEdited still reports the end of the drag).
+  void boxDragged(tracking::Box box);
 
  protected:
   void paintEvent(QPaintEvent* event) override;

@@ -27,6 +27,7 @@
 #include "tracking/logging.h"
 #include "tracking/synth_suite.h"
 #include "ui/annotation_controller.h"
+#include "ui/depth_histogram_panel.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/log_panel.h"
@@ -47,7 +48,8 @@ MainWindow::MainWindow(QWidget* parent)
       annotation_(new AnnotationController(controller_, this)),
       jobs_(new JobRunner(this)),
       view_(new FrameView(this)),
-      log_(new LogPanel(this)) {
+      log_(new LogPanel(this)),
+      depth_panel_(new DepthHistogramPanel(this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -66,6 +68,11 @@ MainWindow::MainWindow(QWidget* parent)
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
   resizeDocks({log_dock}, {70}, Qt::Vertical);  // a few lines; the frame gets the room
+  auto* depth_dock = new QDockWidget(tr("Depth"), this);
+  depth_dock->setObjectName("depthDock");
+  depth_dock->setWidget(depth_panel_);
+  addDockWidget(Qt::RightDockWidgetArea, depth_dock);
+  resizeDocks({depth_dock}, {340}, Qt::Horizontal);
 
   cursor_label_ = new QLabel(this);
   sequence_label_ = new QLabel(tr("no sequence"), this);
@@ -75,11 +82,16 @@ MainWindow::MainWindow(QWidget* parent)
   BuildActions();
   log_dock->toggleViewAction()->setShortcut(QKeySequence("Ctrl+L"));
   findChild<QMenu*>("viewMenu")->addAction(log_dock->toggleViewAction());
+  findChild<QMenu*>("viewMenu")->addAction(depth_dock->toggleViewAction());
 
   connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);
   connect(controller_, &SequenceController::frameChanged, this, &MainWindow::OnFrameChanged);
   connect(view_, &FrameView::cursorMoved, this, &MainWindow::OnCursorMoved);
   connect(view_, &FrameView::boxEdited, annotation_, &AnnotationController::SetBox);
+  // Live while a box is dragged; back to the kept box when the drag ends
+  // (the controller may refuse the edit).
+  connect(view_, &FrameView::boxDragged, depth_panel_, &DepthHistogramPanel::SetBox);
+  connect(view_, &FrameView::boxEdited, this, &MainWindow::RefreshDepthPanel);
   connect(annotation_, &AnnotationController::sessionChanged, this, [this] {
     view_->SetEditable(annotation_->session() != nullptr);
     RefreshAnnotation();
@@ -310,7 +322,21 @@ void MainWindow::UpdateTitle() {
   setWindowTitle(tr("%1%2 – rgbdtrack annotator").arg(name, annotation_->IsDirty() ? "*" : ""));
 }
 
+void MainWindow::RefreshDepthPanel() {
+  const auto frame = controller_->frame();
+  std::optional<tracking::Box> box;
+  if (annotation_->session()) {
+    if (const annotation::FrameAnnotation* current = annotation_->Current()) box = current->box;
+  } else if (controller_->IsOpen()) {
+    const auto& truth = controller_->sequence()->Info().ground_truth;
+    const int index = controller_->index();
+    if (index >= 0 && index < static_cast<int>(truth.size())) box = truth[index];
+  }
+  depth_panel_->SetInput(frame, box);
+}
+
 void MainWindow::RefreshAnnotation() {
+  RefreshDepthPanel();
   const annotation::FrameAnnotation* current = annotation_->Current();
   if (!current) {
     view_->SetEditBox(std::nullopt);
@@ -461,6 +487,7 @@ void MainWindow::OnFrameChanged(int index) {
   const auto frame = controller_->frame();
   if (!frame) {
     view_->SetMessage(tr("Frame %1 could not be read.").arg(index + 1));
+    depth_panel_->SetInput(nullptr, std::nullopt);
     return;
   }
   view_->SetFrame(frame);

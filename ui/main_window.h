@@ -8,6 +8,7 @@
 namespace rgbd::ui {
 
 class AnnotationController;
+class DepthHistogramPanel;
 class FrameView;
 class JobRunner;
 class LogPanel;
@@ -32,6 +33,7 @@ class MainWindow : public QMainWindow {
   SequenceController* controller() const { return controller_; }
   AnnotationController* annotation() const { return annotation_; }
   FrameView* frameView() const { return view_; }
+  DepthHistogramPanel* depthPanel() const { return depth_panel_; }
   JobRunner* jobs() const { return jobs_; }
   QStringList recentSequences() const;
 
@@ -51,6 +53,9 @@ class MainWindow : public QMainWindow {
   void ShowJobProgress(const QString& text);
   // Shows the current frame's annotation in the view and the labels.
   void RefreshAnnotation();
+  // Shows the current frame's box (the annotation's, else the ground truth)
+  // in the depth panel.
+  void RefreshDepthPanel();
   void UpdateTitle();
   // Enables Undo / Redo and names what they would undo / redo.
   void UpdateUndoActions();
@@ -68,6 +73,7 @@ class MainWindow : public QMainWindow {
   JobRunner* jobs_;
   FrameView* view_;
   LogPanel* log_;
+  DepthHistogramPanel* depth_panel_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;

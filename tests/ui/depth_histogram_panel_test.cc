@@ -1,0 +1,215 @@
+#include "ui/depth_histogram_panel.h"
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QMouseEvent>
+#include <QTest>
+#include <QtCharts/QAbstractSeries>
+#include <QtCharts/QChart>
+#include <numeric>
+
+#include "tests/test_support.h"
+#include "tests/ui/ui_fixtures.h"
+#include "ui/frame_view.h"
+#include "ui/main_window.h"
+#include "ui/sequence_controller.h"
+
+namespace rgbd::ui {
+namespace {
+
+const tracking::Box kBox{200, 100, 200, 200};
+
+// 640x480: a background at 3500 mm, the target (the box) at 2000 mm and an
+// occluder at 1200 mm over the box's left 30%, all with 10 mm of noise, and
+// a few missing pixels. (Not 40%: FitTargetDepth takes the nearest mode
+// holding at least half the biggest one's mass, and 40 / 60 would make the
+// occluder the target.)
+std::shared_ptr<tracking::RgbdFrame> MakeFrame() {
+  auto frame = std::make_shared<tracking::RgbdFrame>();
+  frame->color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(3500));
+  depth(cv::Rect(200, 100, 200, 200)).setTo(2000);
+  depth(cv::Rect(200, 100, 60, 200)).setTo(1200);
+  cv::Mat noise(480, 640, CV_32F);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 10.0);
+  depth += noise;
+  depth.convertTo(frame->depth, CV_16UC1);
+  frame->depth(cv::Rect(300, 150, 10, 10)).setTo(0);
+  frame->camera.width = 640;
+  frame->camera.height = 480;
+  return frame;
+}
+
+int VisibleSeries(const QtCharts::QChart* chart) {
+  int n = 0;
+  for (const QtCharts::QAbstractSeries* s : chart->series()) n += s->isVisible() ? 1 : 0;
+  return n;
+}
+
+TEST(DepthPanelData, FitsTargetAndOccluderOfASyntheticBox) {
+  const auto frame = MakeFrame();
+  const DepthPanelData data = ComputeDepthPanelData(frame->depth, kBox);
+  ASSERT_TRUE(data.has_box);
+  ASSERT_TRUE(data.HasDepth());
+  const auto& h = data.histogram;
+  EXPECT_EQ(h.bin_mm, 50.0);
+  EXPECT_LE(h.pixels, kDepthPanelMaxSamples);
+  EXPECT_LT(h.valid, h.pixels);  // the missing pixels
+  EXPECT_GT(h.valid, h.pixels * 9 / 10);
+  EXPECT_EQ(std::accumulate(h.counts.begin(), h.counts.end(), 0), h.valid);
+  EXPECT_NEAR(data.target.mean_mm, 2000.0, 20.0);
+  ASSERT_TRUE(data.occluder.IsValid());
+  EXPECT_NEAR(data.occluder.mean_mm, 1200.0, 20.0);
+  EXPECT_NEAR(data.occlusion, 0.3, 0.03);
+  EXPECT_GT(data.target.weight, 0.6);
+  // The scaled Gaussian peaks near the fullest bin of its mode.
+  const int fullest = *std::max_element(h.counts.begin(), h.counts.end());
+  EXPECT_GT(data.ExpectedCount(data.target, data.target.mean_mm), 0.5 * fullest);
+}
+
+TEST(DepthPanelData, AnOccluderOfFortyPercentIsTakenForTheTarget) {
+  auto frame = MakeFrame();
+  frame->depth(cv::Rect(260, 100, 20, 200)).setTo(1200);  // now 40% of the box
+  const DepthPanelData data = ComputeDepthPanelData(frame->depth, kBox);
+  EXPECT_NEAR(data.target.mean_mm, 1200.0, 20.0);
+  EXPECT_FALSE(data.occluder.IsValid());
+  EXPECT_NEAR(data.occlusion, 0.0, 0.01);
+}
+
+TEST(DepthPanelData, NoBoxOrNoDepth) {
+  const auto frame = MakeFrame();
+  EXPECT_FALSE(ComputeDepthPanelData(frame->depth, std::nullopt).has_box);
+  const DepthPanelData empty = ComputeDepthPanelData(cv::Mat(), kBox);
+  EXPECT_TRUE(empty.has_box);
+  EXPECT_FALSE(empty.HasDepth());
+  cv::Mat missing(480, 640, CV_16UC1, cv::Scalar(0));
+  const DepthPanelData none = ComputeDepthPanelData(missing, kBox);
+  EXPECT_EQ(none.histogram.valid, 0);
+  EXPECT_FALSE(none.HasDepth());
+}
+
+TEST(DepthHistogramPanel, ShowsTheSeriesAndFollowsTheBox) {
+  DepthHistogramPanel panel;
+  panel.resize(360, 300);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  EXPECT_EQ(VisibleSeries(panel.chart()), 0);
+  EXPECT_TRUE(panel.summary().contains("No frame"));
+
+  const auto frame = MakeFrame();
+  panel.SetInput(frame, kBox);
+  // Histogram, target, occluder, mu - sigma.
+  EXPECT_EQ(panel.chart()->series().size(), 4);
+  EXPECT_EQ(VisibleSeries(panel.chart()), 4);
+  EXPECT_TRUE(panel.summary().contains("0.3")) << panel.summary().toStdString();
+  EXPECT_TRUE(panel.summary().contains("occluder"));
+
+  // The right part of the box only: no occluder.
+  panel.SetBox(tracking::Box{300, 100, 100, 200});
+  EXPECT_NEAR(panel.data().target.mean_mm, 2000.0, 20.0);
+  EXPECT_FALSE(panel.data().occluder.IsValid());
+  EXPECT_EQ(VisibleSeries(panel.chart()), 3);
+  EXPECT_FALSE(panel.summary().contains("occluder"));
+
+  panel.SetBox(std::nullopt);
+  EXPECT_EQ(VisibleSeries(panel.chart()), 0);
+  EXPECT_TRUE(panel.summary().contains("No box"));
+
+  auto blank = std::make_shared<tracking::RgbdFrame>(*frame);
+  blank->depth = cv::Mat(480, 640, CV_16UC1, cv::Scalar(0));
+  panel.SetInput(blank, kBox);
+  EXPECT_EQ(VisibleSeries(panel.chart()), 0);
+  EXPECT_TRUE(panel.summary().contains("No depth"));
+}
+
+TEST(DepthHistogramPanel, AHiddenPanelCatchesUpWhenShown) {
+  DepthHistogramPanel panel;
+  panel.SetInput(MakeFrame(), kBox);
+  EXPECT_FALSE(panel.data().has_box);  // not computed while hidden
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  EXPECT_TRUE(panel.data().HasDepth());
+  EXPECT_NEAR(panel.data().target.mean_mm, 2000.0, 20.0);
+}
+
+void SendMouse(QWidget* widget, QEvent::Type type, QPoint pos, Qt::MouseButtons buttons) {
+  QMouseEvent event(type, pos, widget->mapToGlobal(pos),
+                    type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, buttons,
+                    Qt::NoModifier);
+  QApplication::sendEvent(widget, &event);
+}
+
+TEST(FrameViewDrag, ReportsTheBoxOnEveryMoveOfADrag) {
+  FrameView view;
+  view.resize(640, 480);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  view.SetFrame(MakeFrame());
+  view.ZoomToFit();
+  view.SetEditable(true);
+  std::vector<tracking::Box> dragged;
+  std::vector<tracking::Box> edited;
+  QObject::connect(&view, &FrameView::boxDragged,
+                   [&dragged](tracking::Box box) { dragged.push_back(box); });
+  QObject::connect(&view, &FrameView::boxEdited,
+                   [&edited](tracking::Box box) { edited.push_back(box); });
+  const QPoint a = view.ImageToWidget(QPointF(100, 100)).toPoint();
+  const QPoint b = view.ImageToWidget(QPointF(200, 150)).toPoint();
+  const QPoint c = view.ImageToWidget(QPointF(300, 200)).toPoint();
+  SendMouse(&view, QEvent::MouseButtonPress, a, Qt::LeftButton);
+  SendMouse(&view, QEvent::MouseMove, b, Qt::LeftButton);
+  SendMouse(&view, QEvent::MouseMove, c, Qt::LeftButton);
+  EXPECT_EQ(dragged.size(), 2u);
+  EXPECT_TRUE(edited.empty());
+  ASSERT_FALSE(dragged.empty());
+  EXPECT_NEAR(dragged.back().Right(), 300.0, 2.0);
+  EXPECT_NEAR(dragged.front().Right(), 200.0, 2.0);
+  SendMouse(&view, QEvent::MouseButtonRelease, c, Qt::NoButton);
+  ASSERT_EQ(edited.size(), 1u);
+  EXPECT_NEAR(edited[0].Right(), 300.0, 2.0);
+  // A move without a drag reports nothing.
+  SendMouse(&view, QEvent::MouseMove, a, Qt::NoButton);
+  EXPECT_EQ(dragged.size(), 2u);
+}
+
+TEST(MainWindowDepthDock, FollowsTheFrame) {
+  test::TempDir dir;
+  const auto seq = test::WriteTinyPtbSequence(dir.path(), "tiny", 6);
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  auto* dock = window.findChild<QDockWidget*>("depthDock");
+  ASSERT_NE(dock, nullptr);
+  EXPECT_EQ(dock->windowTitle(), "Depth");
+  EXPECT_EQ(window.dockWidgetArea(dock), Qt::RightDockWidgetArea);
+  EXPECT_TRUE(dock->isVisible());
+  DepthHistogramPanel* panel = window.depthPanel();
+  ASSERT_EQ(dock->widget(), panel);
+  EXPECT_FALSE(panel->data().has_box);
+
+  ASSERT_TRUE(window.OpenSequence(QString::fromStdString(seq.string())));
+  ASSERT_TRUE(panel->box().has_value());
+  EXPECT_NEAR(panel->data().target.mean_mm, 1000.0, 5.0);  // depth 1000 + 100 * index
+  window.controller()->SetIndex(3);
+  EXPECT_NEAR(panel->data().target.mean_mm, 1300.0, 5.0);
+  window.controller()->SetIndex(2);  // no box on frame 2
+  EXPECT_FALSE(panel->data().has_box);
+  EXPECT_TRUE(panel->summary().contains("No box"));
+  window.controller()->SetIndex(4);
+  EXPECT_NEAR(panel->data().target.mean_mm, 1400.0, 5.0);
+
+  // The View menu toggles it.
+  dock->toggleViewAction()->trigger();
+  EXPECT_FALSE(dock->isVisible());
+  window.controller()->SetIndex(5);
+  dock->toggleViewAction()->trigger();
+  EXPECT_TRUE(dock->isVisible());
+  EXPECT_NEAR(panel->data().target.mean_mm, 1500.0, 5.0);
+}
+
+}  // namespace
+}  // namespace rgbd::ui
