@@ -24,6 +24,7 @@
 
 #include "annotation/annotation_io.h"
 #include "annotation/export.h"
+#include "tracking/depth_model.h"
 #include "tracking/logging.h"
 #include "tracking/synth_suite.h"
 #include "ui/annotation_controller.h"
@@ -253,6 +254,7 @@ void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotat
       {"&Partly Occluded", "P", [this] { annotation_->TogglePartlyOccluded(); }},
       {"&Keyframe", "K", [this] { annotation_->ToggleKeyframe(); }},
       {"&Clear Frame", "Del", [this] { annotation_->ClearFrame(); }},
+      {"Tighten to &Depth", "G", [this] { TightenBoxToDepth(); }},
   };
   for (const auto& e : kEdits) {
     QAction* action = annotate->addAction(tr(e.text), annotation_, e.run);
@@ -425,6 +427,29 @@ void MainWindow::ShowJobProgress(const QString& text) {
     // The keys go back to the window (not every platform does this itself).
     if (isVisible()) activateWindow();
   });
+}
+
+void MainWindow::TightenBoxToDepth() {
+  const annotation::FrameAnnotation* current = annotation_->Current();
+  const auto frame = controller_->frame();
+  if (!current || !current->box || !frame || frame->depth.empty()) {
+    statusBar()->showMessage(tr("Tighten to depth: this frame has no box."), 5000);
+    return;
+  }
+  const tracking::Box box = *current->box;
+  const tracking::DepthGaussian target = tracking::FitTargetDepth(frame->depth, box);
+  const tracking::MaybeBox tight =
+      target.IsValid() ? tracking::TightenToDepth(frame->depth, box, target) : std::nullopt;
+  if (!tight) {
+    statusBar()->showMessage(tr("Tighten to depth: too little of the box agrees with its depth."),
+                             5000);
+    return;
+  }
+  if (*tight == box) {
+    statusBar()->showMessage(tr("Tighten to depth: the box already fits its depth."), 5000);
+    return;
+  }
+  annotation_->SetBox(*tight);
 }
 
 void MainWindow::TrackForward() {

@@ -48,6 +48,9 @@ class MainWindow : public QMainWindow {
   void BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate);
   void ShowExportDialog(const QString& format);
   void TrackForward();
+  // Replaces the current frame's box by the region agreeing with its
+  // target depth (tracking::TightenToDepth), as one manual edit.
+  void TightenBoxToDepth();
   // A non-blocking progress dialog for the running job, with Cancel; it
   // closes itself when the job ends.
   void ShowJobProgress(const QString& text);

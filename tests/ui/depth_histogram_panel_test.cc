@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QMouseEvent>
+#include <QStringList>
 #include <QTest>
 #include <QtCharts/QAbstractSeries>
 #include <QtCharts/QChart>
@@ -13,6 +14,8 @@
 
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
+#include "tracking/ptb_format.h"
+#include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
 #include "ui/main_window.h"
 #include "ui/sequence_controller.h"
@@ -209,6 +212,98 @@ TEST(MainWindowDepthDock, FollowsTheFrame) {
   dock->toggleViewAction()->trigger();
   EXPECT_TRUE(dock->isVisible());
   EXPECT_NEAR(panel->data().target.mean_mm, 1500.0, 5.0);
+}
+
+// 64x48 frames: a wall at 3000 mm and the target, x 20..35, y 10..29, at
+// 1500 mm; the ground truth is a loose box around it.
+std::filesystem::path WriteLooseBoxSequence(const std::filesystem::path& parent) {
+  const auto dir = parent / "loose";
+  tracking::Intrinsics camera;
+  camera.width = 64;
+  camera.height = 48;
+  camera.cx = 32;
+  camera.cy = 24;
+  tracking::PtbSequenceWriter writer(dir, camera);
+  std::vector<tracking::MaybeBox> truth;
+  for (int i = 0; i < 3; ++i) {
+    tracking::RgbdFrame frame;
+    frame.index = i;
+    frame.camera = camera;
+    frame.color = cv::Mat(48, 64, CV_8UC3, cv::Scalar(60, 60, 60));
+    frame.depth = cv::Mat(48, 64, CV_16UC1, cv::Scalar(3000));
+    frame.depth(cv::Rect(20, 10, 16, 20)).setTo(1500);
+    frame.color_timestamp_us = i * 33333;
+    frame.depth_timestamp_us = i * 33333;
+    writer.Append(frame);
+    truth.push_back(tracking::Box{16, 8, 24, 24});
+  }
+  writer.SetGroundTruth(truth);
+  writer.SetInitBox(tracking::Box{16, 8, 24, 24});
+  writer.Finish();
+  return dir;
+}
+
+TEST(MainWindowDepthDock, GTightensTheBoxToItsDepthInOneUndoStep) {
+  test::TempDir dir;
+  const auto seq = WriteLooseBoxSequence(dir.path());
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ASSERT_TRUE(window.OpenSequence(QString::fromStdString(seq.string())));
+  ASSERT_NE(window.annotation()->Current(), nullptr);
+  ASSERT_TRUE(window.annotation()->Current()->box.has_value());
+  const tracking::Box loose = *window.annotation()->Current()->box;
+  EXPECT_EQ(loose, (tracking::Box{16, 8, 24, 24}));
+
+  QStringList keys;
+  for (QAction* action : window.actions()) keys << action->shortcut().toString();
+  EXPECT_EQ(keys.count("G"), 1);  // the Annotate menu's, listed by the shortcuts dialog
+
+  QTest::keyClick(&window, Qt::Key_G);
+  ASSERT_TRUE(window.annotation()->Current()->box.has_value());
+  const tracking::Box tight = *window.annotation()->Current()->box;
+  EXPECT_NEAR(tight.x, 20, 1.0);
+  EXPECT_NEAR(tight.y, 10, 1.0);
+  EXPECT_NEAR(tight.w, 16, 1.0);
+  EXPECT_NEAR(tight.h, 20, 1.0);
+  EXPECT_EQ(window.annotation()->Current()->provenance, annotation::Provenance::kManual);
+  EXPECT_EQ(window.frameView()->editBox(), std::optional<tracking::Box>(tight));
+  EXPECT_EQ(window.depthPanel()->box(), std::optional<tracking::Box>(tight));
+  EXPECT_NEAR(window.depthPanel()->data().occlusion, 0.0, 1e-9);
+
+  // Once more changes nothing; one undo brings the loose box back.
+  QTest::keyClick(&window, Qt::Key_G);
+  EXPECT_EQ(*window.annotation()->Current()->box, tight);
+  // Through the controller, not Ctrl+Z: after a session's first edit the
+  // Undo action is still disabled (AnnotationSession::Commit notifies its
+  // listeners before it records the edit).
+  ASSERT_TRUE(window.annotation()->Undo());
+  EXPECT_EQ(*window.annotation()->Current()->box, loose);
+  EXPECT_FALSE(window.annotation()->session()->CanUndo());
+}
+
+TEST(MainWindowDepthDock, FollowsADragLive) {
+  test::TempDir dir;
+  const auto seq = WriteLooseBoxSequence(dir.path());
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ASSERT_TRUE(window.OpenSequence(QString::fromStdString(seq.string())));
+  FrameView* view = window.frameView();
+  ASSERT_TRUE(view->editable());
+  DepthHistogramPanel* panel = window.depthPanel();
+  EXPECT_EQ(panel->box(), std::optional<tracking::Box>(tracking::Box{16, 8, 24, 24}));
+  // Draws a new box on the wall, away from the current one.
+  const QPoint a = view->ImageToWidget(QPointF(44, 34)).toPoint();
+  const QPoint b = view->ImageToWidget(QPointF(60, 46)).toPoint();
+  SendMouse(view, QEvent::MouseButtonPress, a, Qt::LeftButton);
+  SendMouse(view, QEvent::MouseMove, b, Qt::LeftButton);
+  ASSERT_TRUE(panel->box().has_value());
+  EXPECT_NEAR(panel->box()->x, 44, 1.0);
+  EXPECT_NEAR(panel->data().target.mean_mm, 3000.0, 5.0);
+  SendMouse(view, QEvent::MouseButtonRelease, b, Qt::NoButton);
+  ASSERT_TRUE(window.annotation()->Current()->box.has_value());
+  EXPECT_EQ(panel->box(), window.annotation()->Current()->box);
 }
 
 }  // namespace
