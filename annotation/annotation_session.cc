@@ -85,15 +85,17 @@ bool AnnotationSession::Commit(const std::string& label,
       edit.changes.push_back({state.index, before, state.annotation});
   }
   if (edit.changes.empty()) return false;
-  Apply(edit, true, ChangeKind::kEdit);
+  const auto [first, last] = Apply(edit, true, ChangeKind::kEdit);
   history_.resize(done_);
   if (saved_at_ && *saved_at_ > done_) saved_at_.reset();
   history_.push_back(std::move(edit));
   ++done_;
+  // Listeners see the history with this edit in it (CanUndo, UndoLabel).
+  Notify(first, last);
   return true;
 }
 
-void AnnotationSession::Apply(const Edit& edit, bool forward, ChangeKind kind) {
+std::pair<int, int> AnnotationSession::Apply(const Edit& edit, bool forward, ChangeKind kind) {
   std::vector<FrameState> states;
   states.reserve(edit.changes.size());
   int first = Length(), last = -1;
@@ -104,7 +106,7 @@ void AnnotationSession::Apply(const Edit& edit, bool forward, ChangeKind kind) {
   }
   if (journal_) journal_->Append(kind, states);  // before the change: write-ahead
   for (const FrameState& state : states) track_.Set(state.index, state.annotation);
-  Notify(first, last);
+  return {first, last};
 }
 
 void AnnotationSession::Notify(int first, int last) const {
@@ -222,15 +224,17 @@ bool AnnotationSession::Interpolate(int a, int b, std::string* why_not) {
 
 bool AnnotationSession::Undo() {
   if (!CanUndo()) return false;
-  Apply(history_[done_ - 1], false, ChangeKind::kUndo);
+  const auto [first, last] = Apply(history_[done_ - 1], false, ChangeKind::kUndo);
   --done_;
+  Notify(first, last);
   return true;
 }
 
 bool AnnotationSession::Redo() {
   if (!CanRedo()) return false;
-  Apply(history_[done_], true, ChangeKind::kRedo);
+  const auto [first, last] = Apply(history_[done_], true, ChangeKind::kRedo);
   ++done_;
+  Notify(first, last);
   return true;
 }
 

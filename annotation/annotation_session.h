@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "annotation/annotation_track.h"
@@ -160,7 +161,9 @@ class AnnotationSession {
   // already have that state are left out. Returns false when none changed.
   bool Commit(const std::string& label, const std::vector<FrameState>& frames);
   // Journals, applies and announces one direction of an edit.
-  void Apply(const Edit& edit, bool forward, ChangeKind kind);
+  // Journals and applies one direction of `edit`; returns the range of frames
+  // it changed, for the caller to Notify once the history is up to date.
+  std::pair<int, int> Apply(const Edit& edit, bool forward, ChangeKind kind);
   void Notify(int first, int last) const;
   void CheckRange(int first, int last, const char* what) const;
   std::optional<int> Find(int from,

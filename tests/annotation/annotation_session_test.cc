@@ -1,6 +1,7 @@
 #include "annotation/annotation_session.h"
 
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -33,6 +34,27 @@ struct ChangeLog {
     return [this](int first, int last) { calls.emplace_back(first, last); };
   }
 };
+
+// A GUI updates its Undo / Redo actions from the listener: by then the
+// history must already hold the edit (or the undo) that caused the call.
+TEST(AnnotationSessionTest, ListenersSeeTheUpdatedHistory) {
+  AnnotationSession session(AnnotationTrack(3));
+  std::vector<std::pair<bool, bool>> seen;  // CanUndo, CanRedo at each call
+  std::vector<std::string> labels;
+  session.AddChangeListener([&](int, int) {
+    seen.emplace_back(session.CanUndo(), session.CanRedo());
+    labels.push_back(session.UndoLabel());
+  });
+  ASSERT_TRUE(session.SetFrame(1, Manual(Box{1, 2, 3, 4})));
+  ASSERT_TRUE(session.Undo());
+  ASSERT_TRUE(session.Redo());
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[0], std::make_pair(true, false));   // after the edit
+  EXPECT_EQ(seen[1], std::make_pair(false, true));   // after the undo
+  EXPECT_EQ(seen[2], std::make_pair(true, false));   // after the redo
+  EXPECT_FALSE(labels[0].empty());
+  EXPECT_EQ(labels[0], labels[2]);
+}
 
 TEST(AnnotationSessionTest, SetFrameUndoRedoRestoreEachStateAndTellTheListener) {
   AnnotationSession session(AnnotationTrack(5));
