@@ -251,7 +251,8 @@ Box BaselineTracker::Reported(const RgbdFrame& frame, const Box& box) const {
     return box;
   }
   const MaybeBox tight = TightenToDepth(
-      frame.depth, box, state_.target, options_.depth, options_.tighten_context);
+      frame.depth, box, state_.target, options_.depth, options_.tighten_context,
+      options_.tighten_min_fill);
   if (!tight || Iou(*tight, box) < 0.3) return box;
   return *tight;
 }

@@ -82,6 +82,11 @@ struct BaselineOptions {
   bool adapt_box = false;
   double adapt_rate = 0.3;
   double tighten_context = 0.1;
+  // TightenToDepth's min_fill: a column (row) belongs to the target when it
+  // holds this fraction of the fullest one's agreeing pixels. Low enough to
+  // keep a person's arms and a carried bag (the ground truth boxes them);
+  // 0.2 cut them off and cost 8 points of success on the suite.
+  double tighten_min_fill = 0.05;
   // At each model update the box's size moves depth_scale_rate of the way
   // to the size the target had at the start (or at its last recovery) times
   // mu_then / mu_now: a rigid target's size from its depth.
