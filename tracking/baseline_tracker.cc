@@ -1,21 +1,16 @@
 #include "tracking/baseline_tracker.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
 #include <opencv2/imgproc.hpp>
 
+#include "tracking/text_io.h"
+
 namespace rgbd::tracking {
 namespace {
-
-Box Around(const Box& box, double factor) {
-  const double w = box.w * factor;
-  const double h = box.h * factor;
-  return Box{box.CenterX() - 0.5 * w, box.CenterY() - 0.5 * h, w, h};
-}
 
 cv::Rect ToRect(const Box& box) {
   const int x0 = static_cast<int>(std::floor(box.x));
@@ -30,11 +25,6 @@ cv::Mat Grey(const cv::Mat& color) {
   cv::Mat grey;
   cv::cvtColor(color, grey, cv::COLOR_BGR2GRAY);
   return grey;
-}
-
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 }  // namespace
@@ -55,7 +45,7 @@ bool BaselineOptions::Check() const {
 }
 
 BaselineOptions BaselineVariant(const std::string& name) {
-  const std::string key = Lower(name);
+  const std::string key = ToLower(name);
   BaselineOptions options;
   if (key == "rgb") {
     options.use_depth_features = false;
@@ -147,7 +137,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
 
   // Detections near the prediction, then the flow's own box, fused.
   const cv::Rect image(0, 0, width_, height_);
-  const cv::Rect region = ToRect(Around(predicted, options_.search_factor)) & image;
+  const cv::Rect region = ToRect(ScaledAboutCenter(predicted, options_.search_factor)) & image;
   std::vector<Candidate> candidates;
   for (const Detection& d : detector_.Detect(frame, region, options_.scales)) {
     const double r = flow_ok ? Iou(*flow.box, d.box) : 0.0;
@@ -166,7 +156,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     const double factor = std::min(options_.max_recovery_search_factor,
                                    options_.recovery_search_factor +
                                        options_.recovery_search_growth * weak_frames_);
-    const cv::Rect wide = ToRect(Around(box_, factor)) & image;
+    const cv::Rect wide = ToRect(ScaledAboutCenter(box_, factor)) & image;
     for (const Detection& d : detector_.Detect(frame, wide, options_.scales)) {
       candidates.push_back({d.box, d.confidence, d.confidence});
     }
@@ -283,7 +273,7 @@ void BaselineTracker::UpdateModels(const RgbdFrame& frame, const DepthGaussian& 
 void BaselineTracker::EnterOcclusion(const RgbdFrame& frame, const Box& box) {
   state_.occluded = true;
   occluded_frames_ = 0;
-  const Box grown = Around(box, 1.5);
+  const Box grown = ScaledAboutCenter(box, 1.5);
   state_.occluder = FitOccluderDepth(frame.depth, grown, state_.target, options_.depth);
   // The occluder's whole extent near the target: the target reappears at
   // its sides.
@@ -354,7 +344,7 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
                                  options_.recovery_search_factor +
                                      options_.recovery_search_growth * occluded_frames_);
   const cv::Rect image(0, 0, width_, height_);
-  cv::Rect region = ToRect(Around(box_, factor));
+  cv::Rect region = ToRect(ScaledAboutCenter(box_, factor));
   if (state_.occluder_box) {
     region |= ToRect(Box{state_.occluder_box->x - box_.w,
                          state_.occluder_box->y - box_.h,
@@ -429,7 +419,7 @@ void BaselineTracker::SetReference() {
 }
 
 std::unique_ptr<Tracker> CreateBaselineTracker(const std::string& variant) {
-  return std::make_unique<BaselineTracker>(BaselineVariant(variant), Lower(variant));
+  return std::make_unique<BaselineTracker>(BaselineVariant(variant), ToLower(variant));
 }
 
 }  // namespace rgbd::tracking

@@ -29,6 +29,12 @@ double CenterDistance(const Box& a, const Box& b) {
   return std::hypot(a.CenterX() - b.CenterX(), a.CenterY() - b.CenterY());
 }
 
+Box ScaledAboutCenter(const Box& box, double factor) {
+  const double w = box.w * factor;
+  const double h = box.h * factor;
+  return Box{box.CenterX() - 0.5 * w, box.CenterY() - 0.5 * h, w, h};
+}
+
 MaybeBox ClipToImage(const Box& box, int width, int height) {
   const double x0 = std::max(box.x, 0.0);
   const double y0 = std::max(box.y, 0.0);

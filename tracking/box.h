@@ -40,6 +40,9 @@ double Iou(const Box& a, const Box& b);
 // Euclidean distance between the box centres.
 double CenterDistance(const Box& a, const Box& b);
 
+// `box` scaled by `factor` about its centre (a search region around it).
+Box ScaledAboutCenter(const Box& box, double factor);
+
 // The part of `box` inside the image [0, width) x [0, height); none when empty.
 MaybeBox ClipToImage(const Box& box, int width, int height);
 

@@ -1,7 +1,6 @@
 #include "tracking/dataset.h"
 
 #include <algorithm>
-#include <cctype>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -21,13 +20,8 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-std::string Lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
 bool IsJson(const std::filesystem::path& file, const std::vector<std::string>& lines) {
-  if (Lower(file.extension().string()) == ".json") return true;
+  if (ToLower(file.extension().string()) == ".json") return true;
   for (const std::string& line : lines) {
     const std::string text = Trim(line);
     if (!text.empty()) return text[0] == '{';
@@ -106,7 +100,7 @@ std::vector<ManifestEntry> ReadCsvManifest(const std::filesystem::path& file) {
   bool first = true;
   for (const NumberedLine& line : ReadDataLines(file)) {
     const std::vector<std::string> fields = SplitFields(line.text, ',');
-    const bool header = first && Lower(fields.front()) == "name";
+    const bool header = first && ToLower(fields.front()) == "name";
     first = false;
     if (header) continue;
     ManifestEntry entry;
@@ -167,7 +161,7 @@ bool HasGroundTruth(const std::filesystem::path& dir) {
 }  // namespace
 
 std::string NormalizeCategory(const std::string& word) {
-  std::string out = Lower(Trim(word));
+  std::string out = ToLower(Trim(word));
   for (char& c : out) {
     if (c == '-' || c == ' ') c = '_';
   }
@@ -186,7 +180,7 @@ void WriteManifest(const std::filesystem::path& file,
                    const std::vector<ManifestEntry>& entries) {
   CheckNames(entries, file);
   std::string text;
-  if (Lower(file.extension().string()) == ".csv") {
+  if (ToLower(file.extension().string()) == ".csv") {
     text = "name,categories\n";
     for (const ManifestEntry& entry : entries) {
       text += entry.name;

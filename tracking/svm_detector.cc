@@ -63,9 +63,8 @@ double PeakOffset(double a, double b, double c) {
 }
 
 cv::Rect2d RegionAround(const Box& box, double factor) {
-  const double w = box.w * factor;
-  const double h = box.h * factor;
-  return cv::Rect2d(box.CenterX() - 0.5 * w, box.CenterY() - 0.5 * h, w, h);
+  const Box region = ScaledAboutCenter(box, factor);
+  return cv::Rect2d(region.x, region.y, region.w, region.h);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "tracking/text_io.h"
 
+#include <cctype>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -114,6 +115,11 @@ std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file) {
     data.push_back({static_cast<int>(i + 1), std::move(text)});
   }
   return data;
+}
+
+std::string ToLower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
 }
 
 std::string Trim(const std::string& text) {

@@ -72,6 +72,8 @@ std::string JoinNumbers(std::initializer_list<double> values);
 void RequireFiniteBox(const Box& box, const char* writer);
 
 std::string Trim(const std::string& text);
+// ASCII lower case (names, extensions, keys).
+std::string ToLower(std::string text);
 
 // Whether `path` is a regular file / a folder; false on any error, since the
 // readers only use these to choose what to read.

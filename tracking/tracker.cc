@@ -1,11 +1,11 @@
 #include "tracking/tracker.h"
 
 #include <algorithm>
-#include <cctype>
 #include <stdexcept>
 
 #include "tracking/baseline_tracker.h"
 #include "tracking/opencv_trackers.h"
+#include "tracking/text_io.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -36,13 +36,6 @@ const std::vector<RegistryEntry>& Registry() {
       {"mosse", [](const std::string& n) { return CreateMosseTracker({}, n); }},
   };
   return kRegistry;
-}
-
-std::string ToLower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
-  return text;
 }
 
 }  // namespace

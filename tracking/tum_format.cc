@@ -1,7 +1,6 @@
 #include "tracking/tum_format.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
@@ -44,11 +43,7 @@ int64_t ParseTimestampUs(const std::string& text,
 }
 
 bool NamesDepth(const std::string& file) {
-  std::string lower = file;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
-  return lower.find("depth") != std::string::npos;
+  return ToLower(file).find("depth") != std::string::npos;
 }
 
 bool IsSixteenBit(const std::filesystem::path& file) {

@@ -43,6 +43,14 @@ TEST(BoxTest, TouchingBoxesDoNotIntersect) {
   EXPECT_DOUBLE_EQ(Iou(Box{0, 0, 0, 0}, Box{0, 0, 0, 0}), 0.0);
 }
 
+TEST(BoxTest, ScaledAboutCenterKeepsTheCentre) {
+  const Box b = ScaledAboutCenter(Box{10, 20, 40, 30}, 2.0);
+  EXPECT_DOUBLE_EQ(b.x, -10.0);
+  EXPECT_DOUBLE_EQ(b.y, 5.0);
+  EXPECT_DOUBLE_EQ(b.w, 80.0);
+  EXPECT_DOUBLE_EQ(b.h, 60.0);
+}
+
 TEST(BoxTest, CenterDistance) {
   EXPECT_DOUBLE_EQ(CenterDistance(Box{0, 0, 10, 10}, Box{3, 4, 10, 10}), 5.0);
 }

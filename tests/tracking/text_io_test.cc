@@ -73,6 +73,11 @@ TEST(TextIoTest, DataLinesSkipCommentsAndBlanksAndKeepLineNumbers) {
   EXPECT_EQ(lines[1].text, "2 b.png");
 }
 
+TEST(TextIoTest, ToLowerChangesAsciiLettersOnly) {
+  EXPECT_EQ(ToLower("RGBDOcc.JSON"), "rgbdocc.json");
+  EXPECT_EQ(ToLower("x-1_Y \xC3\x84"), "x-1_y \xC3\x84");
+}
+
 TEST(TextIoTest, SplitFields) {
   EXPECT_EQ(SplitFields(" 1, 2 ,3 ", ','), (std::vector<std::string>{"1", "2", "3"}));
   EXPECT_EQ(SplitFields("1,,3", ','), (std::vector<std::string>{"1", "", "3"}));
