@@ -37,7 +37,8 @@ bool BaselineOptions::Check() const {
   }
   const auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
   return alpha >= 0.0 && search_factor >= 1.0 && unit(min_flow_confidence) &&
-         unit(update_min_confidence) && update_interval >= 1 && unit(occlusion_enter) &&
+         unit(update_min_confidence) && unit(follow_depth_min_confidence) && depth_velocity_gain >= 0.0 &&
+         depth_velocity_gain <= 1.0 && unit(depth_velocity_decay) && update_interval >= 1 && unit(occlusion_enter) &&
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
          recovery_search_factor >= 1.0 && recovery_search_growth >= 0.0 &&
@@ -100,6 +101,7 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   state_.flow_confidence = 1.0;
   occluded_frames_ = 0;
   weak_frames_ = 0;
+  depth_velocity_mm_ = 0.0;
   updates_ = 0;
   previous_gray_ = Grey(frame.color);
   initialised_ = true;
@@ -130,6 +132,8 @@ TrackResult BaselineTracker::Output(const Box& box, double confidence) const {
 TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) {
   const bool depth_model =
       options_.use_depth_model && HasDepth(frame) && state_.target.IsValid();
+  // The prediction step of the depth's alpha-beta filter.
+  if (depth_model) state_.target.mean_mm += depth_velocity_mm_;
   const FlowResult flow = TrackBoxByFlow(previous_gray_, gray, box_, options_.flow);
   state_.flow_confidence = flow.confidence;
   const bool flow_ok = flow.box && flow.confidence >= options_.min_flow_confidence;
@@ -184,6 +188,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
       return TrackResult{std::nullopt, 0.0};
     }
     box_ = predicted;
+    depth_velocity_mm_ *= options_.depth_velocity_decay;
     const double c = options_.alpha * flow.confidence / (1.0 + options_.alpha);
     if (c < options_.lost_confidence) return TrackResult{std::nullopt, c};
     return Output(box_, c);
@@ -227,6 +232,13 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
                (1 - a) * box_.w + a * reported.w, (1 - a) * box_.h + a * reported.h};
   }
   const double confidence = best.fused / (1.0 + options_.alpha);
+  if (depth_model && best.detector >= options_.follow_depth_min_confidence &&
+      state_.occlusion_likelihood < options_.occlusion_enter) {
+    depth_velocity_mm_ += options_.depth_velocity_gain * (followed.mean_mm - state_.target.mean_mm);
+    state_.target = followed;
+  } else {
+    depth_velocity_mm_ *= options_.depth_velocity_decay;
+  }
   if (best.detector >= options_.update_min_confidence &&
       state_.occlusion_likelihood < options_.occlusion_enter) {
     UpdateModels(frame, followed);
@@ -273,6 +285,7 @@ void BaselineTracker::UpdateModels(const RgbdFrame& frame, const DepthGaussian& 
 void BaselineTracker::EnterOcclusion(const RgbdFrame& frame, const Box& box) {
   state_.occluded = true;
   occluded_frames_ = 0;
+  depth_velocity_mm_ = 0.0;
   const Box grown = ScaledAboutCenter(box, 1.5);
   state_.occluder = FitOccluderDepth(frame.depth, grown, state_.target, options_.depth);
   // The occluder's whole extent near the target: the target reappears at

@@ -51,6 +51,17 @@ struct BaselineOptions {
   // such frames (its hard negative mining is the costliest step).
   double update_min_confidence = 0.55;
   int update_interval = 3;
+  // The target's depth Gaussian follows the chosen box at a lower c_d than
+  // the other models: a target walking towards the camera under an unsure
+  // detector must not become its own occluder.
+  double follow_depth_min_confidence = 0.15;
+  // The target's depth is predicted with a constant velocity (an alpha-beta
+  // filter: the mean follows at depth.learning_rate, the velocity at this
+  // gain of the mean's correction), so that a target moving in depth does
+  // not fall behind its own model; without a measurement the velocity
+  // decays by depth_velocity_decay per frame.
+  double depth_velocity_gain = 0.2;
+  double depth_velocity_decay = 0.8;
   // Occlusion state: entered when O_i > occlusion_enter and c_d of the best
   // candidate < occlusion_max_confidence, or when no candidate agrees with
   // the target's depth.
@@ -159,6 +170,7 @@ class BaselineTracker : public Tracker {
   double reference_depth_mm_ = 0.0;
   int occluded_frames_ = 0;
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
+  double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
   int updates_ = 0;
   cv::Mat previous_gray_;
   int width_ = 0;

@@ -118,8 +118,13 @@ TEST(BaselineTrackerTest, NoBoxWhileFullyOccludedThenRecovers) {
   EXPECT_GT(*std::max_element(likelihood.begin() + first_occluded - 3,
                               likelihood.begin() + first_occluded + 1),
             0.3);
-  // It enters the occlusion state about when the person disappears.
-  EXPECT_LE(std::abs(first_occluded - first_hidden), 5);
+  // It enters the occlusion state about when the person disappears: not
+  // while most of the person is still visible, nor long after.
+  EXPECT_LE(first_occluded, first_hidden + 5)
+      << "occlusion state at " << first_occluded << ", hidden from " << first_hidden;
+  const MaybeBox& visible = clip.truth[static_cast<size_t>(first_occluded)];
+  EXPECT_TRUE(!visible || visible->Area() < 0.3 * clip.truth[0]->Area())
+      << "occlusion state at " << first_occluded << " with " << ToString(visible) << " visible";
   EXPECT_GE(hidden_without_box, hidden * 9 / 10) << hidden_without_box << " of " << hidden;
 
   // Recovery: found again soon after the person reappears.
