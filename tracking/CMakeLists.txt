@@ -21,6 +21,7 @@ add_library(rgbd_tracking
   # Evaluation.
   dataset.cc
   evaluation.cc
+  failure_spans.cc
   eval_job.cc
   # Trackers.
   tracker.cc

@@ -63,6 +63,37 @@ FrameCase ClassifyFrame(const MaybeBox& tracker, const MaybeBox& truth) {
   return FrameCase::kNeither;
 }
 
+const char* ToString(FailureType type) {
+  switch (type) {
+    case FailureType::kTypeI:
+      return "I";
+    case FailureType::kTypeII:
+      return "II";
+    case FailureType::kTypeIII:
+      return "III";
+    case FailureType::kNone:
+      break;
+  }
+  return "none";
+}
+
+FailureType ClassifyFailure(FrameCase frame_case,
+                            double overlap,
+                            const EvaluationOptions& options) {
+  switch (frame_case) {
+    case FrameCase::kBoth:
+      return IsSuccess(overlap, options.threshold, options.comparison) ? FailureType::kNone
+                                                                        : FailureType::kTypeI;
+    case FrameCase::kTrackerOnly:
+      return FailureType::kTypeII;
+    case FrameCase::kTruthOnly:
+      return FailureType::kTypeIII;
+    case FrameCase::kNeither:
+      break;
+  }
+  return FailureType::kNone;
+}
+
 double FrameOverlap(const MaybeBox& tracker, const MaybeBox& truth) {
   switch (ClassifyFrame(tracker, truth)) {
     case FrameCase::kBoth:
@@ -187,19 +218,18 @@ SuccessCounts CountSuccesses(const FrameScores& scores,
     const double r = scores.overlaps[i];
     const int passed = SuccessfulThresholds(r, options.comparison);
     for (int k = 0; k < passed; ++k) ++counts.curve[k];
-    const bool success = IsSuccess(r, options.threshold, options.comparison);
-    if (success) ++counts.successes;
-    switch (scores.cases[i]) {
-      case FrameCase::kBoth:
-        if (!success) ++counts.type1;
+    if (IsSuccess(r, options.threshold, options.comparison)) ++counts.successes;
+    switch (ClassifyFailure(scores.cases[i], r, options)) {
+      case FailureType::kTypeI:
+        ++counts.type1;
         break;
-      case FrameCase::kTrackerOnly:
+      case FailureType::kTypeII:
         ++counts.type2;
         break;
-      case FrameCase::kTruthOnly:
+      case FailureType::kTypeIII:
         ++counts.type3;
         break;
-      case FrameCase::kNeither:
+      case FailureType::kNone:
         break;
     }
   }

@@ -59,6 +59,27 @@ enum class FrameCase : uint8_t {
 
 FrameCase ClassifyFrame(const MaybeBox& tracker, const MaybeBox& truth);
 
+// Which failure a frame is at a threshold (DESIGN.md section 4): Type I =
+// both boxes and u_i = 0; Type II = a tracker box but no ground truth; Type
+// III = ground truth but no tracker box. CountSuccesses counts these, and
+// the failure inspector shows them frame by frame.
+enum class FailureType : uint8_t {
+  kNone,      // a success (or a frame where neither box exists and u_i = 1)
+  kTypeI,     // both boxes, overlap below r_t
+  kTypeII,    // FrameCase::kTrackerOnly
+  kTypeIII,   // FrameCase::kTruthOnly
+};
+
+// "none", "I", "II", "III".
+const char* ToString(FailureType type);
+
+// The failure type of a frame of case `frame_case` and overlap r_i
+// `overlap` at the options' threshold. With kGreater at r_t = 1 a frame
+// without either box fails without being any of the three types: kNone.
+FailureType ClassifyFailure(FrameCase frame_case,
+                            double overlap,
+                            const EvaluationOptions& options);
+
 // r_i of the paper's equation 1: IoU (areas w * h, no +1) when both boxes
 // exist, 1 when neither does, -1 otherwise. As -1 < 0, a frame with only one
 // box fails at every threshold, r_t = 0 included.

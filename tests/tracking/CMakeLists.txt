@@ -20,6 +20,7 @@ foreach(name
     synth_suite
     dataset
     evaluation
+    failure_spans
     eval_job
     hog_features
     svm_detector
