@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/command.h"
 
@@ -13,6 +14,7 @@
 #include <QApplication>
 #include <QTimer>
 
+#include "ui/failure_inspector.h"
 #include "ui/frame_view.h"
 #include "ui/main_window.h"
 #include "ui/resources.h"
@@ -29,6 +31,8 @@ struct AnnotateOptions {
   std::string screenshot;  // save the window here once the sequence shows, then quit
   int frame = 1;            // 1-based frame to show first
   std::string view = "color";
+  std::vector<std::string> results;  // PTB results files to inspect over the sequence
+  bool compare = false;              // two trackers side by side
 };
 
 std::filesystem::path DefaultDemoDir() {
@@ -83,6 +87,14 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
         {"blend", ui::FrameView::Mode::kBlend},
         {"side", ui::FrameView::Mode::kSideBySide}};
     window.frameView()->SetMode(modes.at(options.view));
+    if (!options.results.empty()) {
+      QStringList files;
+      for (const std::string& file : options.results) files << QString::fromStdString(file);
+      window.inspector()->LoadFiles(files);
+    }
+    if (options.compare) window.inspector()->SetCompare(true);
+    // Loading the results may have moved the frame; show the one asked for.
+    window.controller()->SetIndex(options.frame - 1);
   };
   if (window.controller()->IsOpen()) {
     show_first();
@@ -135,6 +147,12 @@ void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** ar
   sub->add_option("--view", options->view, "View: color, depth, blend or side (by side)")
       ->check(CLI::IsMember({"color", "depth", "blend", "side"}))
       ->capture_default_str();
+  sub->add_option("--results", options->results,
+                  "PTB results files to inspect over the sequence (tracker name from "
+                  "<tracker>_<seq>.txt or <tracker>/<seq>.txt)")
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--compare", options->compare,
+                "Show the first two loaded trackers side by side");
   sub->add_option("--screenshot", options->screenshot,
                   "Save a PNG of the window once the sequence shows, then quit");
   sub->callback([&action, options, &argc, argv] {

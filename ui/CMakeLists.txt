@@ -5,6 +5,8 @@ set(CMAKE_AUTORCC ON)
 add_library(rgbd_ui
   annotation_controller.cc
   depth_histogram_panel.cc
+  failure_inspector.cc
+  failure_plot.cc
   frame_view.cc
   html_report.cc
   image_convert.cc
@@ -12,6 +14,7 @@ add_library(rgbd_ui
   log_panel.cc
   main_window.cc
   report_charts.cc
+  results_model.cc
   sequence_controller.cc
   resources.cc
   shortcuts_dialog.cc

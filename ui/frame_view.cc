@@ -57,6 +57,19 @@ void FrameView::SetOverlays(std::vector<BoxOverlay> overlays) {
   update();
 }
 
+void FrameView::SetLegend(std::vector<LegendEntry> legend) {
+  legend_ = std::move(legend);
+  update();
+}
+
+void FrameView::SetComparePanes(bool compare) {
+  if (compare == compare_) return;
+  compare_ = compare;
+  RebuildImage();
+  ZoomToFit();
+  update();
+}
+
 void FrameView::SetMode(Mode mode) {
   if (mode == mode_) return;
   mode_ = mode;
@@ -93,15 +106,20 @@ void FrameView::RebuildImage() {
       cv::addWeighted(color, 0.5, depth_bgr, 0.5, 0.0, shown);
       break;
     case Mode::kSideBySide:
-      cv::hconcat(color, depth_bgr, shown);
+      if (compare_) {
+        shown = color;
+      } else {
+        cv::hconcat(color, depth_bgr, shown);
+      }
       break;
   }
+  if (compare_) cv::hconcat(cv::Mat(shown), cv::Mat(shown), shown);
   image_ = BgrToQImage(shown);
 }
 
 QSize FrameView::ContentSize() const {
   if (!frame_ || frame_->color.empty()) return {};
-  const int width = frame_->color.cols * (mode_ == Mode::kSideBySide ? 2 : 1);
+  const int width = frame_->color.cols * (TwoPanes() ? 2 : 1);
   return {width, frame_->color.rows};
 }
 
@@ -120,7 +138,7 @@ void FrameView::ZoomToFit() {
 
 QPointF FrameView::WidgetToImage(const QPointF& widget_pos) const {
   QPointF p = (widget_pos - origin_) / zoom_;
-  if (mode_ == Mode::kSideBySide && frame_ && p.x() >= frame_->color.cols) {
+  if (TwoPanes() && frame_ && p.x() >= frame_->color.cols) {
     p.setX(p.x() - frame_->color.cols);
   }
   return p;
@@ -182,18 +200,59 @@ void FrameView::paintEvent(QPaintEvent* /*event*/) {
   painter.scale(zoom_, zoom_);
   painter.setRenderHint(QPainter::SmoothPixmapTransform, zoom_ < 1.0);
   painter.drawImage(QPointF(0, 0), image_);
-  DrawOverlays(painter, 0.0);
+  // The edit box first: the overlays (ground truth, trackers) stay visible
+  // on top of the annotation they are compared with.
   DrawEditBox(painter, 0.0);
-  if (mode_ == Mode::kSideBySide) {
-    DrawOverlays(painter, frame_->color.cols);
+  DrawOverlays(painter, 0.0, 0);
+  if (TwoPanes()) {
     DrawEditBox(painter, frame_->color.cols);
+    DrawOverlays(painter, frame_->color.cols, 1);
   }
   painter.restore();
-  if (mode_ != Mode::kColor) DrawLegend(painter);
+  if (mode_ != Mode::kColor && !compare_) DrawLegend(painter);
+  DrawKey(painter, 0);
+  if (compare_) DrawKey(painter, 1);
 }
 
-void FrameView::DrawOverlays(QPainter& painter, double x_offset) const {
+void FrameView::DrawKey(QPainter& painter, int pane) const {
+  std::vector<const LegendEntry*> entries;
+  for (const LegendEntry& e : legend_) {
+    if (!compare_ || e.pane < 0 || e.pane == pane) entries.push_back(&e);
+  }
+  if (entries.empty()) return;
+  const QFontMetrics metrics(painter.font());
+  const int line = metrics.height() + 2;
+  int text_width = 0;
+  for (const LegendEntry* e : entries) {
+    text_width = std::max(text_width, metrics.horizontalAdvance(e->text));
+  }
+  constexpr int kSample = 22;
+  const QPointF pane_origin = origin_ + QPointF(pane * frame_->color.cols * zoom_, 0.0);
+  const QPoint at(std::max(4, static_cast<int>(pane_origin.x()) + 6),
+                  std::max(4, static_cast<int>(pane_origin.y()) + 6));
+  const QRect frame_rect(at, QSize(kSample + text_width + 18,
+                                   line * static_cast<int>(entries.size()) + 8));
+  painter.save();
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(0, 0, 0, 170));
+  painter.drawRoundedRect(frame_rect, 4, 4);
+  int y = at.y() + 4;
+  for (const LegendEntry* e : entries) {
+    QPen pen(e->color, 2.0);
+    if (e->dashed) pen.setStyle(Qt::DashLine);
+    painter.setPen(pen);
+    painter.drawLine(at.x() + 6, y + line / 2, at.x() + 6 + kSample, y + line / 2);
+    painter.setPen(QColor(235, 235, 235));
+    painter.drawText(QRect(at.x() + kSample + 12, y, text_width + 4, line),
+                     Qt::AlignLeft | Qt::AlignVCenter, e->text);
+    y += line;
+  }
+  painter.restore();
+}
+
+void FrameView::DrawOverlays(QPainter& painter, double x_offset, int pane) const {
   for (const BoxOverlay& overlay : overlays_) {
+    if (compare_ && overlay.pane >= 0 && overlay.pane != pane) continue;
     QPen pen(overlay.color);
     pen.setCosmetic(true);
     pen.setWidthF(2.0);

@@ -21,6 +21,17 @@ struct BoxOverlay {
   QColor color = Qt::green;
   QString label;
   bool dashed = false;
+  // In compare mode: -1 both panes, 0 the left one, 1 the right one.
+  int pane = -1;
+};
+
+// One line of the key drawn in a corner of the frame: whose box is which.
+struct LegendEntry {
+  QColor color;
+  QString text;
+  bool dashed = false;
+  // As BoxOverlay::pane.
+  int pane = -1;
 };
 
 // Shows one RGBD frame as colour, colour-mapped depth, a blend of both, or
@@ -45,6 +56,14 @@ class FrameView : public QWidget {
   // Shown instead of a frame, e.g. when a frame could not be read.
   void SetMessage(const QString& message);
   void SetOverlays(std::vector<BoxOverlay> overlays);
+  // The key drawn in the top-left corner (of each pane in compare mode).
+  void SetLegend(std::vector<LegendEntry> legend);
+  const std::vector<LegendEntry>& legend() const { return legend_; }
+  // Compare mode: the frame shown twice side by side (in the current mode's
+  // image; colour in side-by-side mode), each pane with its own overlays,
+  // so that two trackers can be seen on the same frame.
+  void SetComparePanes(bool compare);
+  bool comparePanes() const { return compare_; }
   void SetMode(Mode mode);
   Mode mode() const { return mode_; }
   // Fixes the depth colour map range; by default it follows each frame.
@@ -58,7 +77,8 @@ class FrameView : public QWidget {
   // Maps a widget position to image coordinates of the colour frame; in
   // side-by-side mode both halves map onto the same image.
   QPointF WidgetToImage(const QPointF& widget_pos) const;
-  // The inverse of WidgetToImage (onto the left half side by side).
+  // The inverse of WidgetToImage (onto the left half side by side or in
+  // compare mode).
   QPointF ImageToWidget(const QPointF& image_pos) const;
 
   // Whether left drags edit the box (off by default: nothing to annotate).
@@ -93,7 +113,9 @@ class FrameView : public QWidget {
   void RebuildImage();
   QSize ContentSize() const;  // image size, doubled in width side by side
   void DrawLegend(QPainter& painter) const;
-  void DrawOverlays(QPainter& painter, double x_offset) const;
+  void DrawOverlays(QPainter& painter, double x_offset, int pane) const;
+  void DrawKey(QPainter& painter, int pane) const;
+  bool TwoPanes() const { return mode_ == Mode::kSideBySide || compare_; }
   void DrawEditBox(QPainter& painter, double x_offset) const;
   // Follows a left drag to image position `p`.
   void UpdateDrag(const QPointF& p);
@@ -107,6 +129,8 @@ class FrameView : public QWidget {
   std::shared_ptr<const tracking::RgbdFrame> frame_;
   QString message_;
   std::vector<BoxOverlay> overlays_;
+  std::vector<LegendEntry> legend_;
+  bool compare_ = false;
   Mode mode_ = Mode::kColor;
   bool fixed_depth_range_ = false;
   tracking::DepthRange depth_range_;

@@ -29,6 +29,7 @@
 #include "tracking/synth_suite.h"
 #include "ui/annotation_controller.h"
 #include "ui/depth_histogram_panel.h"
+#include "ui/failure_inspector.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/log_panel.h"
@@ -50,7 +51,8 @@ MainWindow::MainWindow(QWidget* parent)
       jobs_(new JobRunner(this)),
       view_(new FrameView(this)),
       log_(new LogPanel(this)),
-      depth_panel_(new DepthHistogramPanel(this)) {
+      depth_panel_(new DepthHistogramPanel(this)),
+      inspector_(new FailureInspector(controller_, view_, jobs_, this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -106,6 +108,11 @@ MainWindow::MainWindow(QWidget* parent)
             UpdateUndoActions();
           });
   connect(annotation_, &AnnotationController::dirtyChanged, this, &MainWindow::UpdateTitle);
+  connect(inspector_, &FailureInspector::overlaysChanged, this, &MainWindow::RefreshOverlays);
+  connect(inspector_, &FailureInspector::jobStarted, this, &MainWindow::ShowJobProgress);
+  connect(inspector_, &FailureInspector::failed, this, &MainWindow::ShowError);
+  connect(inspector_, &FailureInspector::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
   connect(annotation_, &AnnotationController::failed, this,
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
 }
@@ -152,6 +159,7 @@ void MainWindow::BuildActions() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QMenu* annotate = menuBar()->addMenu(tr("&Annotate"));
   BuildAnnotationActions(file, edit, annotate);
+  inspector_->BuildFileActions(file);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -211,6 +219,9 @@ void MainWindow::BuildActions() {
                                       &SequenceController::TogglePlaying);
   play->setShortcut(QKeySequence(Qt::Key_Space));
 
+  QMenu* tracker = menuBar()->addMenu(tr("&Tracker"));
+  inspector_->BuildActions(view, navigate, tracker);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::ShowShortcuts);
   keys->setShortcut(QKeySequence::HelpContents);
@@ -222,7 +233,9 @@ void MainWindow::BuildActions() {
   });
 
   // Shortcuts act on the whole window, whichever child has the focus.
-  for (QMenu* menu : {file, edit, annotate, view, navigate, help}) addActions(menu->actions());
+  for (QMenu* menu : {file, edit, annotate, view, navigate, tracker, help}) {
+    addActions(menu->actions());
+  }
 }
 
 void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate) {
@@ -516,15 +529,23 @@ void MainWindow::OnFrameChanged(int index) {
     return;
   }
   view_->SetFrame(frame);
-  std::vector<BoxOverlay> overlays;
+  RefreshOverlays();
+  RefreshAnnotation();
+}
+
+void MainWindow::RefreshOverlays() {
+  if (!controller_->IsOpen()) return;
+  const int index = controller_->index();
+  std::vector<BoxOverlay> overlays = inspector_->Overlays(index);
   const auto& truth = controller_->sequence()->Info().ground_truth;
   // With an annotation open the ground truth is its starting point, not a
-  // second box to draw.
-  if (!annotation_->session() && index < static_cast<int>(truth.size()) && truth[index]) {
+  // second box to draw (unless results are compared with it).
+  if (overlays.empty() && !annotation_->session() && index < static_cast<int>(truth.size()) &&
+      truth[index]) {
     overlays.push_back({*truth[index], QColor(80, 230, 80), tr("ground truth"), false});
   }
   view_->SetOverlays(std::move(overlays));
-  RefreshAnnotation();
+  view_->SetLegend(inspector_->Legend(index));
 }
 
 void MainWindow::OnCursorMoved(QPointF image_pos, int depth_mm, bool inside) {

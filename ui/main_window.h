@@ -9,6 +9,7 @@ namespace rgbd::ui {
 
 class AnnotationController;
 class DepthHistogramPanel;
+class FailureInspector;
 class FrameView;
 class JobRunner;
 class LogPanel;
@@ -35,6 +36,7 @@ class MainWindow : public QMainWindow {
   FrameView* frameView() const { return view_; }
   DepthHistogramPanel* depthPanel() const { return depth_panel_; }
   JobRunner* jobs() const { return jobs_; }
+  FailureInspector* inspector() const { return inspector_; }
   QStringList recentSequences() const;
 
  protected:
@@ -67,6 +69,8 @@ class MainWindow : public QMainWindow {
   void AddRecent(const QString& dir);
   void OnOpened();
   void OnFrameChanged(int index);
+  // The ground truth and the loaded trackers' boxes of the current frame.
+  void RefreshOverlays();
   void OnCursorMoved(QPointF image_pos, int depth_mm, bool inside);
   void ShowShortcuts();
   void ShowError(const QString& title, const QString& message);
@@ -77,6 +81,7 @@ class MainWindow : public QMainWindow {
   FrameView* view_;
   LogPanel* log_;
   DepthHistogramPanel* depth_panel_;
+  FailureInspector* inspector_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;
