@@ -107,8 +107,7 @@ void FailureInspector::BuildDock(QMainWindow* window) {
   dock_ = new QDockWidget(tr("Failures"), window);
   dock_->setObjectName("failureDock");
   dock_->setWidget(panel);
-  window->addDockWidget(Qt::BottomDockWidgetArea, dock_);
-  dock_->hide();  // until results are loaded
+  dock_->hide();  // added to the window by BuildActions, shown once results are loaded
 
   connect(tracker_combo_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           &FailureInspector::SetTracker);
@@ -141,6 +140,11 @@ void FailureInspector::BuildFileActions(QMenu* file) {
 }
 
 void FailureInspector::BuildActions(QMenu* view, QMenu* navigate, QMenu* tracker) {
+  // Below the docks already at the bottom (the log), the full width of the
+  // window: the plot's time axis wants it.
+  auto* window = static_cast<QMainWindow*>(window_);
+  window->addDockWidget(Qt::BottomDockWidgetArea, dock_, Qt::Vertical);
+  dock_->hide();
   view->addSeparator();
 
   compare_action_ = view->addAction(tr("Compare &Two Trackers"));
@@ -407,7 +411,7 @@ int FailureInspector::LoadFiles(const QStringList& files) {
     }
   }
   if (loaded > 0) {
-    dock_->show();
+    ShowDock();
     emit message(model_->truth().empty()
                      ? tr("Loaded %n result file(s); the sequence has no ground truth, so no "
                           "failures are classified.", "", loaded)
@@ -415,6 +419,14 @@ int FailureInspector::LoadFiles(const QStringList& files) {
   }
   if (!errors.isEmpty()) emit failed(tr("Could not load results"), errors.join("\n"));
   return loaded;
+}
+
+void FailureInspector::ShowDock() {
+  if (dock_->isVisible()) return;
+  dock_->show();
+  // Room for the controls and two trackers' rows; more scroll.
+  auto* window = static_cast<QMainWindow*>(window_);
+  window->resizeDocks({dock_}, {plot_->minimumSizeHint().height() + 40}, Qt::Vertical);
 }
 
 void FailureInspector::ShowLoadDialog() {
@@ -464,7 +476,7 @@ bool FailureInspector::RunTracker(const QString& name, const QString& save_to) {
         const QString shown = QString::fromStdString((*run)->tracker);
         model_->Add(shown.isEmpty() ? name : shown, std::move((*run)->results),
                     save_to.isEmpty() ? QString() : QFileInfo(save_to).absoluteFilePath());
-        dock_->show();
+        ShowDock();
         emit message(tr("%1 ran at %2 fps%3.")
                          .arg(name)
                          .arg((*run)->timing.Fps(), 0, 'f', 1)

@@ -88,6 +88,7 @@ class FailureInspector : public QObject {
  private:
   void BuildDock(QMainWindow* window);
   void ShowLoadDialog();
+  void ShowDock();
   void ShowRunDialog();
   void OnModelChanged();
   void OnOpened();

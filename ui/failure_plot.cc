@@ -14,12 +14,13 @@ namespace rgbd::ui {
 namespace {
 
 constexpr int kLabelWidth = 120;
-constexpr int kRightMargin = 48;
+constexpr int kRightMargin = 56;
 constexpr int kHeaderHeight = 20;
 constexpr int kOverlapHeight = 40;
 constexpr int kErrorHeight = 26;
 constexpr int kTrackerGap = 6;
 constexpr int kTrackerHeight = kOverlapHeight + kErrorHeight + kTrackerGap;
+constexpr int kBandAlpha = 170;
 
 // Draws `values` (NaN: no value, a gap) over `rect`, v_max at the top and 0
 // at the bottom, values clamped into [0, v_max]. With more values than
@@ -153,7 +154,9 @@ void FailurePlot::paintEvent(QPaintEvent* /*event*/) {
                 {tracking::FailureType::kTypeII, "Type II: box, target absent"},
                 {tracking::FailureType::kTypeIII, "Type III: target, no box"}};
   for (const auto& t : kTypes) {
-    painter.fillRect(QRect(x, 5, 12, 10), TypeColor(t.type));
+    QColor swatch = TypeColor(t.type);
+    swatch.setAlpha(kBandAlpha);  // as the bands show it
+    painter.fillRect(QRect(x, 5, 12, 10), swatch);
     painter.setPen(QColor(200, 200, 200));
     const QString text = tr(t.text);
     painter.drawText(QPoint(x + 16, 14), text);
@@ -182,7 +185,7 @@ void FailurePlot::paintEvent(QPaintEvent* /*event*/) {
     painter.fillRect(error_rect, QColor(38, 38, 44));
     for (const tracking::FailureSpan& span : entry.analysis.spans) {
       QColor band = TypeColor(span.type);
-      band.setAlpha(150);
+      band.setAlpha(kBandAlpha);
       const double x0 = plot.left() + span.first * frame_width;
       const double w = std::max(1.0, span.Length() * frame_width);
       painter.fillRect(QRectF(x0, overlap_rect.top(), w, overlap_rect.height()), band);
@@ -211,11 +214,14 @@ void FailurePlot::paintEvent(QPaintEvent* /*event*/) {
     painter.drawText(QRectF(4, top + kOverlapHeight / 2.0, kLabelWidth - 8,
                             kOverlapHeight / 2.0),
                      Qt::AlignLeft | Qt::AlignVCenter,
-                     tr("overlap · %1 fail").arg(entry.analysis.CountFrames()));
+                     tr("I %1 · II %2 · III %3")
+                         .arg(entry.analysis.CountFrames(tracking::FailureType::kTypeI))
+                         .arg(entry.analysis.CountFrames(tracking::FailureType::kTypeII))
+                         .arg(entry.analysis.CountFrames(tracking::FailureType::kTypeIII)));
     painter.drawText(QRectF(4, error_rect.top(), kLabelWidth - 8, error_rect.height()),
                      Qt::AlignLeft | Qt::AlignVCenter, tr("centre error"));
     painter.drawText(QRectF(overlap_rect.right() + 4, overlap_rect.top(), kRightMargin - 4, 14),
-                     Qt::AlignLeft | Qt::AlignTop, "1");
+                     Qt::AlignLeft | Qt::AlignTop, tr("IoU 1"));
     painter.drawText(QRectF(overlap_rect.right() + 4, overlap_rect.bottom() - 14,
                             kRightMargin - 4, 14),
                      Qt::AlignLeft | Qt::AlignBottom, "0");

@@ -228,10 +228,19 @@ void FrameView::DrawKey(QPainter& painter, int pane) const {
   }
   constexpr int kSample = 22;
   const QPointF pane_origin = origin_ + QPointF(pane * frame_->color.cols * zoom_, 0.0);
-  const QPoint at(std::max(4, static_cast<int>(pane_origin.x()) + 6),
-                  std::max(4, static_cast<int>(pane_origin.y()) + 6));
-  const QRect frame_rect(at, QSize(kSample + text_width + 18,
-                                   line * static_cast<int>(entries.size()) + 8));
+  const QSize key_size(kSample + text_width + 18, line * static_cast<int>(entries.size()) + 8);
+  // Above the frame when the margin there has room, else left of it, else
+  // in its top-left corner: the key should hide as little of the frame as
+  // it can.
+  QPoint at(std::max(4, static_cast<int>(pane_origin.x()) + 6),
+            std::max(4, static_cast<int>(pane_origin.y()) + 6));
+  if (pane_origin.y() >= key_size.height() + 8) {
+    at.setY(static_cast<int>(pane_origin.y()) - key_size.height() - 4);
+  } else if (pane == 0 && pane_origin.x() >= key_size.width() + 8) {
+    at = QPoint(static_cast<int>(pane_origin.x()) - key_size.width() - 4,
+                std::max(4, static_cast<int>(pane_origin.y())));
+  }
+  const QRect frame_rect(at, key_size);
   painter.save();
   painter.setPen(Qt::NoPen);
   painter.setBrush(QColor(0, 0, 0, 170));
