@@ -6,6 +6,7 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -14,7 +15,6 @@
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
-#include <QPushButton>
 #include <QScrollArea>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -72,6 +72,15 @@ void FailureInspector::BuildDock(QMainWindow* window) {
   type_combo_->addItem(tr("Type I: low overlap"), static_cast<int>(FailureType::kTypeI));
   type_combo_->addItem(tr("Type II: box, no target"), static_cast<int>(FailureType::kTypeII));
   type_combo_->addItem(tr("Type III: target, no box"), static_cast<int>(FailureType::kTypeIII));
+  auto* threshold = new QDoubleSpinBox(panel);
+  threshold->setObjectName("failureThreshold");
+  threshold->setRange(0.0, 1.0);
+  threshold->setSingleStep(0.05);
+  threshold->setDecimals(2);
+  threshold->setValue(model_->options().threshold);
+  threshold->setPrefix(tr("below "));
+  threshold->setToolTip(tr("Type I: overlap below this threshold r_t (as `rgbdtrack eval "
+                           "--threshold`)"));
   auto* previous = new QToolButton(panel);
   previous->setText(tr("◀ Previous"));
   previous->setToolTip(tr("Previous failure ( [ )"));
@@ -90,6 +99,7 @@ void FailureInspector::BuildDock(QMainWindow* window) {
   bar->addSpacing(12);
   bar->addWidget(new QLabel(tr("Failures"), panel));
   bar->addWidget(type_combo_);
+  bar->addWidget(threshold);
   bar->addWidget(previous);
   bar->addWidget(next);
   bar->addSpacing(12);
@@ -115,6 +125,11 @@ void FailureInspector::BuildDock(QMainWindow* window) {
           &FailureInspector::SetCompareTracker);
   connect(type_combo_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
     SetFailureType(static_cast<FailureType>(type_combo_->itemData(i).toInt()));
+  });
+  connect(threshold, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double t) {
+    tracking::EvaluationOptions options = model_->options();
+    options.threshold = t;
+    model_->SetOptions(options);
   });
   connect(visible_check_, &QCheckBox::toggled, this,
           [this](bool on) { model_->SetVisible(tracker(), on); });
@@ -142,8 +157,7 @@ void FailureInspector::BuildFileActions(QMenu* file) {
 void FailureInspector::BuildActions(QMenu* view, QMenu* navigate, QMenu* tracker) {
   // Below the docks already at the bottom (the log), the full width of the
   // window: the plot's time axis wants it.
-  auto* window = static_cast<QMainWindow*>(window_);
-  window->addDockWidget(Qt::BottomDockWidgetArea, dock_, Qt::Vertical);
+  window_->addDockWidget(Qt::BottomDockWidgetArea, dock_, Qt::Vertical);
   dock_->hide();
   view->addSeparator();
 
@@ -425,8 +439,7 @@ void FailureInspector::ShowDock() {
   if (dock_->isVisible()) return;
   dock_->show();
   // Room for the controls and two trackers' rows; more scroll.
-  auto* window = static_cast<QMainWindow*>(window_);
-  window->resizeDocks({dock_}, {plot_->minimumSizeHint().height() + 40}, Qt::Vertical);
+  window_->resizeDocks({dock_}, {plot_->minimumSizeHint().height() + 40}, Qt::Vertical);
 }
 
 void FailureInspector::ShowLoadDialog() {
@@ -497,10 +510,13 @@ void FailureInspector::ShowRunDialog() {
     return;
   }
   QDialog dialog(window_);
+  dialog.setObjectName("runTrackerDialog");
   dialog.setWindowTitle(tr("Run Tracker"));
   auto* names = new QComboBox(&dialog);
+  names->setObjectName("runTrackerName");
   for (const std::string& n : tracking::TrackerNames()) names->addItem(QString::fromStdString(n));
   auto* save = new QLineEdit(&dialog);
+  save->setObjectName("runTrackerSaveTo");
   save->setPlaceholderText(tr("optional: save the results as a PTB results file"));
   auto* browse = new QToolButton(&dialog);
   browse->setText(tr("…"));

@@ -99,7 +99,7 @@ class FailureInspector : public QObject {
   SequenceController* sequence_;
   FrameView* view_;
   JobRunner* jobs_;
-  QWidget* window_;
+  QMainWindow* window_;
   ResultsModel* model_;
   FailurePlot* plot_ = nullptr;
   QDockWidget* dock_ = nullptr;

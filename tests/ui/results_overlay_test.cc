@@ -5,14 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QDialog>
+#include <QDoubleSpinBox>
 #include <QDockWidget>
 #include <QImage>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "tests/test_support.h"
@@ -287,10 +292,41 @@ TEST_F(ResultsOverlayTest, ThePlotShowsTheFailuresAndAClickJumpsThere) {
   EXPECT_LT(clear.red(), 80);                   // the plain background
 }
 
+TEST_F(ResultsOverlayTest, TheThresholdChangesWhatIsTypeI) {
+  LoadBoth();
+  auto* threshold = window.findChild<QDoubleSpinBox*>("failureThreshold");
+  ASSERT_NE(threshold, nullptr);
+  EXPECT_EQ(threshold->value(), 0.5);
+  EXPECT_EQ(model()->at(0).analysis.CountFrames(FailureType::kTypeI), 2);
+  threshold->setValue(0.1);  // kcf's IoU 16 / 144 = 0.11 on frames 1 and 6 now passes
+  EXPECT_EQ(model()->at(0).analysis.CountFrames(FailureType::kTypeI), 0);
+  EXPECT_EQ(model()->at(0).analysis.CountFrames(), 2);  // II on 2, III on 5
+  window.controller()->SetIndex(1);
+  EXPECT_EQ(window.frameView()->legend()[1].text, "kcf: IoU 0.11 · error 8.0 px");
+  threshold->setValue(0.7);  // 63 / 97 = 0.65 everywhere else now fails
+  EXPECT_EQ(model()->at(0).analysis.CountFrames(FailureType::kTypeI), 6);
+}
+
 TEST_F(ResultsOverlayTest, RunsATrackerFromTheGuiAndShowsItsResults) {
   const auto saved = dir.path() / "mosse_tiny.txt";
   QSignalSpy finished(window.jobs(), &JobRunner::finished);
-  ASSERT_TRUE(inspector()->RunTracker("mosse", QString::fromStdString(saved.string())));
+  // Tracker > Run Tracker… (Ctrl+R): pick mosse and a file in the dialog.
+  bool answered = false;
+  std::function<void()> answer = [&] {
+    auto* dialog = window.findChild<QDialog*>("runTrackerDialog");
+    if (!dialog || !dialog->isVisible()) {
+      QTimer::singleShot(20, answer);
+      return;
+    }
+    dialog->findChild<QComboBox*>("runTrackerName")->setCurrentText("mosse");
+    dialog->findChild<QLineEdit*>("runTrackerSaveTo")
+        ->setText(QString::fromStdString(saved.string()));
+    answered = true;
+    dialog->accept();
+  };
+  QTimer::singleShot(0, answer);
+  QTest::keyClick(&window, Qt::Key_R, Qt::ControlModifier);
+  ASSERT_TRUE(answered);
   EXPECT_TRUE(window.jobs()->IsRunning());  // off the GUI thread
   ASSERT_TRUE(finished.wait(60000));
   EXPECT_TRUE(finished.at(0).at(0).toBool()) << finished.at(0).at(2).toString().toStdString();
