@@ -292,6 +292,38 @@ TEST_F(ResultsOverlayTest, ThePlotShowsTheFailuresAndAClickJumpsThere) {
   EXPECT_LT(clear.red(), 80);                   // the plain background
 }
 
+// More frames than pixels: each pixel column shows its frames' range, and a
+// span of failures still shows as a band.
+TEST(FailurePlotTest, PaintsThousandsOfFramesAsBandsAndColumns) {
+  constexpr int kFrames = 6000;
+  ResultsModel model;
+  model.SetSequence("long", std::vector<tracking::MaybeBox>(kFrames, Box{100, 100, 40, 40}));
+  std::vector<TrackResult> results(kFrames);
+  for (int i = 0; i < kFrames; ++i) results[i].box = Box{100, 100, 40, 40};
+  // Type III on frames 3000 .. 3599 (a tenth of the axis).
+  for (int i = 3000; i < 3600; ++i) results[i].box = std::nullopt;
+  model.Add("long", std::move(results));
+  ASSERT_EQ(model.at(0).analysis.spans.size(), 1u);
+  FailurePlot plot(&model);
+  plot.SetLength(kFrames);
+  plot.resize(700, 120);
+  const QImage image = plot.grab().toImage();
+  const int band_x = static_cast<int>(plot.XOf(3300));
+  const int clear_x = static_cast<int>(plot.XOf(1000));
+  const QColor band(image.pixel(band_x, 30));
+  const QColor clear(image.pixel(clear_x, 30));
+  EXPECT_GT(band.red(), band.green() + 60) << band.name().toStdString();
+  EXPECT_LT(clear.red(), 80);
+  // Overlap 1 at the top of the tracker's row, in its colour.
+  bool curve = false;
+  for (int y = 17; y < 25 && !curve; ++y) {
+    curve = QColor(image.pixel(clear_x, y)) == model.at(0).color;
+  }
+  EXPECT_TRUE(curve);
+  // About 11 frames a pixel column.
+  EXPECT_NEAR(plot.FrameAt(static_cast<int>(plot.XOf(4500))), 4500, 12);
+}
+
 TEST_F(ResultsOverlayTest, TheThresholdChangesWhatIsTypeI) {
   LoadBoth();
   auto* threshold = window.findChild<QDoubleSpinBox*>("failureThreshold");
