@@ -78,7 +78,7 @@ void FailureInspector::BuildDock(QMainWindow* window) {
   threshold->setSingleStep(0.05);
   threshold->setDecimals(2);
   threshold->setValue(model_->options().threshold);
-  threshold->setPrefix(tr("below "));
+  threshold->setPrefix(tr("IoU < "));
   threshold->setToolTip(tr("Type I: overlap below this threshold r_t (as `rgbdtrack eval "
                            "--threshold`)"));
   auto* previous = new QToolButton(panel);

@@ -31,7 +31,9 @@ void DrawSeries(QPainter& painter, const std::vector<double>& values, int frames
   const auto y_of = [&](double v) {
     return rect.bottom() - std::clamp(v, 0.0, v_max) / v_max * rect.height();
   };
-  painter.setPen(QPen(color, 1.5));
+  // A dark halo under the line keeps it visible over bands of any colour.
+  const QPen halo(QColor(0, 0, 0, 200), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+  const QPen line(color, 1.5);
   const int n = static_cast<int>(values.size());
   const double step = rect.width() / frames;
   if (step >= 1.0) {
@@ -51,6 +53,9 @@ void DrawSeries(QPainter& painter, const std::vector<double>& values, int frames
         open = true;
       }
     }
+    painter.setPen(halo);
+    painter.drawPath(path);
+    painter.setPen(line);
     painter.drawPath(path);
     return;
   }
@@ -63,10 +68,13 @@ void DrawSeries(QPainter& painter, const std::vector<double>& values, int frames
     lo[c] = std::min(lo[c], values[i]);
     hi[c] = std::max(hi[c], values[i]);
   }
-  for (int c = 0; c < columns; ++c) {
-    if (lo[c] > hi[c]) continue;
-    const double x = rect.left() + c + 0.5;
-    painter.drawLine(QPointF(x, y_of(hi[c])), QPointF(x, y_of(lo[c]) + 0.5));
+  for (const QPen& pen : {halo, line}) {
+    painter.setPen(pen);
+    for (int c = 0; c < columns; ++c) {
+      if (lo[c] > hi[c]) continue;
+      const double x = rect.left() + c + 0.5;
+      painter.drawLine(QPointF(x, y_of(hi[c])), QPointF(x, y_of(lo[c]) + 0.5));
+    }
   }
 }
 
