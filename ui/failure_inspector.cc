@@ -34,8 +34,6 @@ namespace {
 
 using tracking::FailureType;
 
-const QColor kTruthColor(80, 230, 80);
-
 }  // namespace
 
 FailureInspector::FailureInspector(SequenceController* sequence, FrameView* view,
@@ -334,12 +332,25 @@ bool FailureInspector::JumpToFailure(tracking::SearchDirection direction) {
   return true;
 }
 
+std::vector<std::pair<int, int>> FailureInspector::ShownTrackers() const {
+  std::vector<std::pair<int, int>> shown;
+  if (compare()) {
+    shown.push_back({tracker(), 0});
+    shown.push_back({compare_combo_->currentIndex(), 1});
+  } else {
+    for (int i = 0; i < model_->size(); ++i) {
+      if (model_->at(i).visible) shown.push_back({i, -1});
+    }
+  }
+  return shown;
+}
+
 std::vector<BoxOverlay> FailureInspector::Overlays(int frame) const {
   std::vector<BoxOverlay> overlays;
   if (model_->empty()) return overlays;
   const auto& truth = model_->truth();
   if (frame >= 0 && frame < static_cast<int>(truth.size()) && truth[frame]) {
-    overlays.push_back({*truth[frame], kTruthColor, tr("ground truth"), false, -1});
+    overlays.push_back({*truth[frame], kGroundTruthColor, tr("ground truth"), false, -1});
   }
   const auto add = [&](int index, int pane) {
     if (index < 0 || index >= model_->size()) return;
@@ -348,14 +359,7 @@ std::vector<BoxOverlay> FailureInspector::Overlays(int frame) const {
     const bool failure = e.analysis.FailureAt(frame) != FailureType::kNone;
     overlays.push_back({*e.results[frame].box, e.color, e.name, failure, pane});
   };
-  if (compare()) {
-    add(tracker(), 0);
-    add(compare_combo_->currentIndex(), 1);
-  } else {
-    for (int i = 0; i < model_->size(); ++i) {
-      if (model_->at(i).visible) add(i, -1);
-    }
-  }
+  for (const auto& [index, pane] : ShownTrackers()) add(index, pane);
   return overlays;
 }
 
@@ -364,7 +368,7 @@ std::vector<LegendEntry> FailureInspector::Legend(int frame) const {
   if (model_->empty()) return legend;
   const auto& truth = model_->truth();
   const bool has_truth = frame >= 0 && frame < static_cast<int>(truth.size());
-  legend.push_back({kTruthColor,
+  legend.push_back({kGroundTruthColor,
                     !has_truth          ? tr("ground truth: none")
                     : truth[frame] ? tr("ground truth")
                                         : tr("ground truth: target absent"),
@@ -398,14 +402,7 @@ std::vector<LegendEntry> FailureInspector::Legend(int frame) const {
     }
     legend.push_back({e.color, text, failure != FailureType::kNone, pane});
   };
-  if (compare()) {
-    add(tracker(), 0);
-    add(compare_combo_->currentIndex(), 1);
-  } else {
-    for (int i = 0; i < model_->size(); ++i) {
-      if (model_->at(i).visible) add(i, -1);
-    }
-  }
+  for (const auto& [index, pane] : ShownTrackers()) add(index, pane);
   return legend;
 }
 

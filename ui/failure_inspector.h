@@ -3,6 +3,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <utility>
 #include <vector>
 
 #include "tracking/evaluation.h"
@@ -95,6 +96,9 @@ class FailureInspector : public QObject {
   void Cycle(QComboBox* combo);
   QString TypeName(tracking::FailureType type) const;
   const tracking::FailureAnalysis* Analysis(int index) const;
+  // (model index, pane) of the trackers drawn: the visible ones in both
+  // panes, or in compare mode the chosen one left and the compared one right.
+  std::vector<std::pair<int, int>> ShownTrackers() const;
 
   SequenceController* sequence_;
   FrameView* view_;

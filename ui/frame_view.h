@@ -15,6 +15,9 @@
 
 namespace rgbd::ui {
 
+// The colour of the ground truth box wherever it is drawn.
+inline const QColor kGroundTruthColor(80, 230, 80);
+
 // A box drawn over the frame: ground truth, a tracker's result, a proposal.
 struct BoxOverlay {
   tracking::Box box;

@@ -542,7 +542,7 @@ void MainWindow::RefreshOverlays() {
   // second box to draw (unless results are compared with it).
   if (overlays.empty() && !annotation_->session() && index < static_cast<int>(truth.size()) &&
       truth[index]) {
-    overlays.push_back({*truth[index], QColor(80, 230, 80), tr("ground truth"), false});
+    overlays.push_back({*truth[index], kGroundTruthColor, tr("ground truth"), false});
   }
   view_->SetOverlays(std::move(overlays));
   view_->SetLegend(inspector_->Legend(index));
