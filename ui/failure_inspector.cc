@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 
+#include "tracking/logging.h"
 #include "tracking/sequence.h"
 #include "tracking/track_job.h"
 #include "tracking/tracker.h"
@@ -419,6 +420,7 @@ int FailureInspector::LoadFiles(const QStringList& files) {
       ++loaded;
     } else {
       errors << error;
+      tracking::LogError(error.toStdString());  // kept in the log panel after the box closes
     }
   }
   if (loaded > 0) {
