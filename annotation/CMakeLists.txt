@@ -6,5 +6,6 @@ add_library(rgbd_annotation
   journal.cc
   export.cc
   effort.cc
+  timeline.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

@@ -9,12 +9,16 @@ add_library(rgbd_ui
   html_report.cc
   image_convert.cc
   job_runner.cc
+  key_map.cc
+  key_map_dialog.cc
   log_panel.cc
   main_window.cc
   report_charts.cc
   sequence_controller.cc
   resources.cc
   shortcuts_dialog.cc
+  timeline_controller.cc
+  timeline_strip.cc
   ${RGBD_RESOURCES}
 )
 target_link_libraries(rgbd_ui

@@ -10,6 +10,7 @@
 
 #include "annotation/annotation_io.h"
 #include "annotation/journal.h"
+#include "annotation/timeline.h"
 #include "tracking/logging.h"
 #include "tracking/sequence.h"
 #include "ui/job_runner.h"
@@ -390,6 +391,66 @@ bool AnnotationController::Export(annotation::GroundTruthFormat format,
   } catch (const std::exception& e) {
     return Fail(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
   }
+}
+
+bool AnnotationController::Import(annotation::GroundTruthFormat format,
+                                  const std::filesystem::path& dir,
+                                  int* changed) {
+  if (changed) *changed = 0;
+  if (!session_) return Fail(tr("No annotation to import into: open a sequence first."));
+  try {
+    annotation::ImportOptions options;
+    options.length = session_->Length();
+    options.sequence_name = sequence_->sequence()->Name();
+    const annotation::AnnotationTrack track =
+        annotation::ImportGroundTruth(format, dir, options);
+    int differing = 0;
+    for (int i = 0; i < track.Length(); ++i) differing += track.At(i) != session_->At(i);
+    session_->SetRange(0, track.Frames(),
+                       std::string("Import ") + annotation::ToString(format) + " ground truth");
+    if (changed) *changed = differing;
+    tracking::LogInfo("Imported " + std::string(annotation::ToString(format)) +
+                      " ground truth from " + dir.string() + " (" + std::to_string(differing) +
+                      " frame(s) changed)");
+    return true;
+  } catch (const std::exception& e) {
+    return Fail(tr("Import failed: %1").arg(QString::fromStdString(e.what())));
+  }
+}
+
+bool AnnotationController::InterpolateKeyframes() {
+  if (!Current()) return false;
+  const int index = sequence_->index();
+  const auto span = annotation::KeyframesAround(session_->track(), index);
+  if (!span) {
+    return Fail(tr("Interpolate: mark a keyframe (K) on a confirmed box before and after "
+                   "frame %1.")
+                    .arg(index + 1));
+  }
+  const auto [a, b] = *span;
+  const QString prefix = tr("Interpolate between keyframes %1 and %2: ").arg(a + 1).arg(b + 1);
+  // The session's reasons count frames from 0; the window counts from 1.
+  for (int end : {a, b}) {
+    const FrameAnnotation& frame = session_->At(end);
+    if (!frame.IsConfirmed() || !frame.box)
+      return Fail(prefix + tr("keyframe %1 has no confirmed box.").arg(end + 1));
+  }
+  for (int k = a + 1; k < b; ++k) {
+    const FrameAnnotation& frame = session_->At(k);
+    if (frame.IsAnnotated() && !frame.box) {
+      return Fail(prefix + tr("frame %1 is %2, and interpolation never crosses a frame "
+                              "without a box.")
+                               .arg(k + 1)
+                               .arg(annotation::ToString(frame.visibility)));
+    }
+  }
+  std::string why_not;
+  try {
+    if (session_->Interpolate(a, b, &why_not)) return true;
+  } catch (const std::exception& e) {
+    why_not = e.what();
+  }
+  return Fail(prefix + QString::fromStdString(why_not));
 }
 
 }  // namespace rgbd::ui

@@ -96,6 +96,18 @@ class AnnotationController : public QObject {
   // Writes the annotation in `format` into `dir`; false with error() when it
   // cannot.
   bool Export(annotation::GroundTruthFormat format, const std::filesystem::path& dir);
+  // Replaces the whole annotation by the ground truth in `format` read from
+  // `dir`, as one undo step (to review existing ground truth); sets
+  // `changed` to the number of frames it changed. False with error() when
+  // the files cannot be read (the annotation is then unchanged).
+  bool Import(annotation::GroundTruthFormat format,
+              const std::filesystem::path& dir,
+              int* changed = nullptr);
+  // Interpolates between the keyframes around the current frame
+  // (annotation::KeyframesAround), as one undo step; false with error()
+  // saying why when there are no two keyframes or the session refuses (a
+  // frame without a box between them, say).
+  bool InterpolateKeyframes();
 
   // The message of the last failure.
   const QString& error() const { return error_; }

@@ -31,9 +31,13 @@
 #include "ui/depth_histogram_panel.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
+#include "ui/key_map.h"
+#include "ui/key_map_dialog.h"
 #include "ui/log_panel.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
+#include "ui/timeline_controller.h"
+#include "ui/timeline_strip.h"
 
 namespace rgbd::ui {
 namespace {
@@ -50,7 +54,10 @@ MainWindow::MainWindow(QWidget* parent)
       jobs_(new JobRunner(this)),
       view_(new FrameView(this)),
       log_(new LogPanel(this)),
-      depth_panel_(new DepthHistogramPanel(this)) {
+      depth_panel_(new DepthHistogramPanel(this)),
+      keys_(new KeyMap(this)),
+      timeline_(new TimelineStrip(this)),
+      timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -61,6 +68,7 @@ MainWindow::MainWindow(QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   layout->addWidget(view_, 1);
+  layout->addWidget(timeline_);
   setCentralWidget(central);
   BuildNavigationBar();
 
@@ -84,6 +92,7 @@ MainWindow::MainWindow(QWidget* parent)
   log_dock->toggleViewAction()->setShortcut(QKeySequence("Ctrl+L"));
   findChild<QMenu*>("viewMenu")->addAction(log_dock->toggleViewAction());
   findChild<QMenu*>("viewMenu")->addAction(depth_dock->toggleViewAction());
+  keys_->AddMenus(menuBar());  // after the last action with a key
 
   connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);
   connect(controller_, &SequenceController::frameChanged, this, &MainWindow::OnFrameChanged);
@@ -108,6 +117,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(annotation_, &AnnotationController::dirtyChanged, this, &MainWindow::UpdateTitle);
   connect(annotation_, &AnnotationController::failed, this,
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
+  connect(timeline_controller_, &TimelineController::message, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 5000); });
 }
 
 MainWindow::~MainWindow() = default;
@@ -188,11 +199,11 @@ void MainWindow::BuildActions() {
     int delta;
   } kSteps[] = {{"&Next Frame", "F", 1},
                 {"&Previous Frame", "D", -1},
-                {"Forward 10 Frames", "Shift+F", 10},
-                {"Back 10 Frames", "Shift+D", -10}};
+                {"Forward 10 Frames", "V; Shift+F", 10},
+                {"Back 10 Frames", "C; Shift+D", -10}};
   for (const auto& s : kSteps) {
     QAction* action = navigate->addAction(tr(s.text));
-    action->setShortcut(QKeySequence(s.key));
+    action->setShortcuts(QKeySequence::listFromString(s.key));
     action->setAutoRepeat(true);  // holding F or D plays through the sequence
     const int delta = s.delta;
     if (delta == 1) {  // one frame forward also asks the tracker for a proposal
@@ -210,6 +221,28 @@ void MainWindow::BuildActions() {
   QAction* play = navigate->addAction(tr("&Play / Pause"), controller_,
                                       &SequenceController::TogglePlaying);
   play->setShortcut(QKeySequence(Qt::Key_Space));
+  navigate->addSeparator();
+  // Review jumps: CVAT's R / E for keyframes; U (unreviewed) and J (flagged) are ours.
+  const struct {
+    const char* text;
+    const char* key;
+    bool (TimelineController::*jump)();
+  } kJumps[] = {{"Next &Unreviewed Frame", "U", &TimelineController::NextUnreviewed},
+                {"Previous Unreviewed Frame", "Shift+U", &TimelineController::PrevUnreviewed},
+                {"Next Fla&gged Frame", "J", &TimelineController::NextFlagged},
+                {"Previous Flagged Frame", "Shift+J", &TimelineController::PrevFlagged},
+                {"Next &Keyframe", "R", &TimelineController::NextKeyframe},
+                {"Previous Keyframe", "E", &TimelineController::PrevKeyframe}};
+  for (const auto& j : kJumps) {
+    QAction* action = navigate->addAction(tr(j.text), timeline_controller_,
+                                          [this, jump = j.jump] { (timeline_controller_->*jump)(); });
+    action->setShortcut(QKeySequence(j.key));
+  }
+
+  QMenu* settings = menuBar()->addMenu(tr("&Settings"));
+  QAction* key_settings =
+      settings->addAction(tr("&Keyboard Shortcuts…"), this, &MainWindow::ShowKeyMapDialog);
+  key_settings->setShortcut(QKeySequence("Ctrl+,"));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::ShowShortcuts);
@@ -221,8 +254,10 @@ void MainWindow::BuildActions() {
                           "Camera: Baseline and Benchmark</i>."));
   });
 
-  // Shortcuts act on the whole window, whichever child has the focus.
-  for (QMenu* menu : {file, edit, annotate, view, navigate, help}) addActions(menu->actions());
+  // Shortcuts act on the whole window, whichever child has the focus (but a
+  // text field keeps its typing keys: KeyMap).
+  for (QMenu* menu : {file, edit, annotate, view, navigate, settings, help})
+    addActions(menu->actions());
 }
 
 void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate) {
@@ -233,6 +268,11 @@ void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotat
   for (const annotation::GroundTruthFormat format : annotation::AllGroundTruthFormats()) {
     const QString name = annotation::ToString(format);
     exports->addAction(name.toUpper() + tr("…"), this, [this, name] { ShowExportDialog(name); });
+  }
+  QMenu* imports = file->addMenu(tr("&Import Ground Truth"));
+  for (const annotation::GroundTruthFormat format : annotation::AllGroundTruthFormats()) {
+    const QString name = annotation::ToString(format);
+    imports->addAction(name.toUpper() + tr("…"), this, [this, name] { ShowImportDialog(name); });
   }
 
   undo_ = edit->addAction(tr("&Undo"), annotation_, &AnnotationController::Undo);
@@ -265,6 +305,9 @@ void MainWindow::BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotat
   accept->setShortcuts({QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
   QAction* track = annotate->addAction(tr("&Track Forward"), this, &MainWindow::TrackForward);
   track->setShortcut(QKeySequence("T"));
+  QAction* interpolate = annotate->addAction(tr("&Interpolate Between Keyframes"), annotation_,
+                                             &AnnotationController::InterpolateKeyframes);
+  interpolate->setShortcut(QKeySequence("I"));
   connect(annotation_, &AnnotationController::trackingFinished, this, [this](int proposed) {
     statusBar()->showMessage(tr("Tracked %n frame(s) forward; review the proposals.", "", proposed),
                              10000);
@@ -301,6 +344,34 @@ void MainWindow::ShowExportDialog(const QString& format) {
   } else {
     ShowError(tr("Export failed"), annotation_->error());
   }
+}
+
+void MainWindow::ShowImportDialog(const QString& format) {
+  const auto parsed = annotation::ParseGroundTruthFormat(format.toStdString());
+  if (!parsed) return;
+  if (!annotation_->session()) {
+    ShowError(tr("Import failed"), tr("Open a sequence first: the ground truth is imported into "
+                                      "its annotation."));
+    return;
+  }
+  const QString dir = QFileDialog::getExistingDirectory(
+      this, tr("Import %1 ground truth from").arg(format.toUpper()), controller_->directory());
+  if (dir.isEmpty()) return;
+  int changed = 0;
+  if (annotation_->Import(*parsed, dir.toStdString(), &changed)) {
+    statusBar()->showMessage(
+        tr("Imported %1 ground truth from %2: %n frame(s) changed; Undo takes it back.", "",
+           changed)
+            .arg(format.toUpper(), dir),
+        10000);
+  } else {
+    ShowError(tr("Import failed"), annotation_->error());
+  }
+}
+
+void MainWindow::ShowKeyMapDialog() {
+  KeyMapDialog dialog(keys_, this);
+  dialog.exec();
 }
 
 void MainWindow::UpdateUndoActions() {
@@ -357,7 +428,7 @@ void MainWindow::RefreshAnnotation() {
 }
 
 void MainWindow::ShowShortcuts() {
-  ShortcutsDialog dialog(menuBar()->actions(), this);
+  ShortcutsDialog dialog(*keys_, this);
   dialog.exec();
 }
 

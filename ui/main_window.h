@@ -11,8 +11,11 @@ class AnnotationController;
 class DepthHistogramPanel;
 class FrameView;
 class JobRunner;
+class KeyMap;
 class LogPanel;
 class SequenceController;
+class TimelineController;
+class TimelineStrip;
 
 // The annotator's main window: builds the menus and wires actions to the
 // controllers and views; it holds no data of its own.
@@ -35,6 +38,9 @@ class MainWindow : public QMainWindow {
   FrameView* frameView() const { return view_; }
   DepthHistogramPanel* depthPanel() const { return depth_panel_; }
   JobRunner* jobs() const { return jobs_; }
+  KeyMap* keyMap() const { return keys_; }
+  TimelineStrip* timeline() const { return timeline_; }
+  TimelineController* timelineController() const { return timeline_controller_; }
   QStringList recentSequences() const;
 
  protected:
@@ -47,6 +53,8 @@ class MainWindow : public QMainWindow {
   void BuildNavigationBar();
   void BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate);
   void ShowExportDialog(const QString& format);
+  void ShowImportDialog(const QString& format);
+  void ShowKeyMapDialog();
   void TrackForward();
   // Replaces the current frame's box by the region agreeing with its
   // target depth (tracking::TightenToDepth), as one manual edit.
@@ -77,6 +85,9 @@ class MainWindow : public QMainWindow {
   FrameView* view_;
   LogPanel* log_;
   DepthHistogramPanel* depth_panel_;
+  KeyMap* keys_;
+  TimelineStrip* timeline_;
+  TimelineController* timeline_controller_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;

@@ -3,41 +3,44 @@
 #include <QAction>
 #include <QDialogButtonBox>
 #include <QHeaderView>
-#include <QMenu>
+#include <QLabel>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "ui/key_map.h"
+
 namespace rgbd::ui {
 
-ShortcutsDialog::ShortcutsDialog(const QList<QAction*>& menus, QWidget* parent)
-    : QDialog(parent) {
+ShortcutsDialog::ShortcutsDialog(const KeyMap& keys, QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Keyboard Shortcuts"));
   auto* table = new QTableWidget(0, 3, this);
   table->setObjectName("shortcutTable");
   table->setHorizontalHeaderLabels({tr("Menu"), tr("Action"), tr("Key")});
   table->verticalHeader()->hide();
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  for (QAction* menu_action : menus) {
-    QMenu* menu = menu_action->menu();
-    if (!menu) continue;
-    const QString menu_name = menu->title().remove('&');
-    for (QAction* action : menu->actions()) {
-      if (action->shortcut().isEmpty()) continue;
-      table->insertRow(rows_);
-      table->setItem(rows_, 0, new QTableWidgetItem(menu_name));
-      table->setItem(rows_, 1, new QTableWidgetItem(action->text().remove('&')));
-      table->setItem(rows_, 2,
-                     new QTableWidgetItem(action->shortcut().toString(QKeySequence::NativeText)));
-      ++rows_;
-    }
+  table->setSelectionMode(QAbstractItemView::NoSelection);
+  for (const KeyMap::Entry& entry : keys.entries()) {
+    const QList<QKeySequence> current = entry.action->shortcuts();
+    if (current.isEmpty()) continue;
+    table->insertRow(rows_);
+    table->setItem(rows_, 0, new QTableWidgetItem(entry.menu));
+    table->setItem(rows_, 1, new QTableWidgetItem(entry.text));
+    table->setItem(rows_, 2, new QTableWidgetItem(KeyMap::ToText(current)));
+    ++rows_;
   }
   table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+  table->resizeColumnToContents(0);
+  auto* hint = new QLabel(tr("Change them in Settings \u25B8 Keyboard Shortcuts. Keys without "
+                             "Ctrl or Alt go to a text field while it has the focus."),
+                          this);
+  hint->setWordWrap(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(table);
+  layout->addWidget(hint);
   layout->addWidget(buttons);
-  resize(520, 480);
+  resize(560, 560);
 }
 
 }  // namespace rgbd::ui

@@ -1,19 +1,18 @@
 #pragma once
 
 #include <QDialog>
-#include <QList>
-
-class QAction;
 
 namespace rgbd::ui {
 
-// Lists every menu action that has a shortcut, with its key, by menu.
+class KeyMap;
+
+// Lists every action of the key map with its keys (the user's, when they
+// remapped it), by menu.
 class ShortcutsDialog : public QDialog {
   Q_OBJECT
 
  public:
-  // `menus` are the menu bar's actions (each holding a menu).
-  explicit ShortcutsDialog(const QList<QAction*>& menus, QWidget* parent = nullptr);
+  explicit ShortcutsDialog(const KeyMap& keys, QWidget* parent = nullptr);
 
   int rowCount() const { return rows_; }
 

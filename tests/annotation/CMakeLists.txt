@@ -4,3 +4,4 @@ rgbd_test(NAME annotation_annotation_session_test SOURCES annotation_session_tes
 rgbd_test(NAME annotation_journal_test SOURCES journal_test.cc LIBS rgbd_annotation)
 rgbd_test(NAME annotation_export_test SOURCES export_test.cc LIBS rgbd_annotation)
 rgbd_test(NAME annotation_effort_test SOURCES effort_test.cc LIBS rgbd_annotation)
+rgbd_test(NAME annotation_timeline_test SOURCES timeline_test.cc LIBS rgbd_annotation)

@@ -23,6 +23,7 @@
 #include "tracking/tracker.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
+#include "ui/key_map.h"
 #include "ui/main_window.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
@@ -295,7 +296,7 @@ TEST_F(AnnotationControllerTest, TheShortcutListNamesTheAnnotationKeys) {
     EXPECT_TRUE(keys.contains(key)) << key;
   }
   // Navigation and views (about 13) and the annotation keys (about 20).
-  ShortcutsDialog dialog(window->menuBar()->actions());
+  ShortcutsDialog dialog(*window->keyMap());
   EXPECT_GE(dialog.rowCount(), 30);
 }
 

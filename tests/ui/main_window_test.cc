@@ -13,6 +13,7 @@
 #include "tracking/ptb_format.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
+#include "ui/key_map.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
 
@@ -79,7 +80,7 @@ TEST_F(MainWindowTest, ViewModeKeysSwitchTheFrameView) {
 }
 
 TEST_F(MainWindowTest, TheShortcutListNamesTheNavigationKeys) {
-  ShortcutsDialog dialog(window.menuBar()->actions());
+  ShortcutsDialog dialog(*window.keyMap());
   EXPECT_GE(dialog.rowCount(), 10);
 }
 
