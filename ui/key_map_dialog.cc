@@ -6,6 +6,7 @@
 #include <QHeaderView>
 #include <QKeySequenceEdit>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -29,6 +30,7 @@ KeyMapDialog::KeyMapDialog(KeyMap* keys, QWidget* parent)
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+  table_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
   edit_->setObjectName("keyEdit");
   message_->setObjectName("keyMessage");
   message_->setWordWrap(true);
@@ -57,7 +59,13 @@ KeyMapDialog::KeyMapDialog(KeyMap* keys, QWidget* parent)
 
   auto* layout = new QVBoxLayout(this);
   auto* hint = new QLabel(tr("Select an action, click the key field and press the new key."), this);
+  filter_ = new QLineEdit(this);
+  filter_->setObjectName("keyFilter");
+  filter_->setPlaceholderText(tr("Filter by menu, action or key"));
+  filter_->setClearButtonEnabled(true);
+  connect(filter_, &QLineEdit::textChanged, this, &KeyMapDialog::ApplyFilter);
   layout->addWidget(hint);
+  layout->addWidget(filter_);
   layout->addWidget(table_, 1);
   layout->addLayout(editor);
   layout->addWidget(message_);
@@ -113,6 +121,18 @@ void KeyMapDialog::Refill() {
   }
   table_->resizeColumnToContents(0);
   table_->resizeColumnToContents(2);
+  ApplyFilter();
+}
+
+void KeyMapDialog::ApplyFilter() {
+  const QString text = filter_ ? filter_->text() : QString();
+  for (int row = 0; row < table_->rowCount(); ++row) {
+    bool match = text.isEmpty();
+    for (int column = 0; column < table_->columnCount() && !match; ++column) {
+      match = table_->item(row, column)->text().contains(text, Qt::CaseInsensitive);
+    }
+    table_->setRowHidden(row, !match);
+  }
 }
 
 void KeyMapDialog::Select(const QString& id) {

@@ -6,6 +6,7 @@
 class QKeySequence;
 class QKeySequenceEdit;
 class QLabel;
+class QLineEdit;
 class QTableWidget;
 
 namespace rgbd::ui {
@@ -32,6 +33,7 @@ class KeyMapDialog : public QDialog {
 
  private:
   void Refill();
+  void ApplyFilter();
   void OnSelectionChanged();
   void ShowMessage(const QString& text, bool error);
 
@@ -40,6 +42,7 @@ class KeyMapDialog : public QDialog {
   QKeySequenceEdit* edit_;
   QLabel* target_;
   QLabel* message_;
+  QLineEdit* filter_ = nullptr;
 };
 
 }  // namespace rgbd::ui

@@ -19,6 +19,7 @@ ShortcutsDialog::ShortcutsDialog(const KeyMap& keys, QWidget* parent) : QDialog(
   table->verticalHeader()->hide();
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->setSelectionMode(QAbstractItemView::NoSelection);
+  table->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
   for (const KeyMap::Entry& entry : keys.entries()) {
     const QList<QKeySequence> current = entry.action->shortcuts();
     if (current.isEmpty()) continue;

@@ -19,8 +19,8 @@ using annotation::TimelineState;
 
 // Rows, top to bottom (pixels).
 constexpr int kMarginX = 8;
-constexpr int kSparkTop = 3;
-constexpr int kSparkHeight = 18;
+constexpr int kSparkTop = 6;
+constexpr int kSparkHeight = 22;
 constexpr int kMarkHeight = 6;  // keyframe marks above the band, flags below
 constexpr int kBandHeight = 16;
 constexpr int kLegendHeight = 16;
@@ -199,8 +199,8 @@ void TimelineStrip::paintEvent(QPaintEvent* /*event*/) {
     c = end;
   }
   // Frame boundaries when frames are wide enough to tell apart.
-  if (band.width() / count >= 6) {
-    painter.setPen(QColor(255, 255, 255, 110));
+  if (band.width() / count >= 10) {
+    painter.setPen(QColor(255, 255, 255, 90));
     for (int c = 1; c < count; ++c) {
       const int x = ColumnSpan(c, count).first;
       painter.drawLine(x, band.top(), x, band.bottom());
@@ -253,9 +253,9 @@ void TimelineStrip::paintEvent(QPaintEvent* /*event*/) {
   }
   close_run();
   QColor fill = kSparkColor;
-  fill.setAlpha(60);
+  fill.setAlpha(80);
   painter.fillPath(area, fill);
-  painter.setPen(QPen(kSparkColor, 1.3));
+  painter.setPen(QPen(kSparkColor, 1.5));
   painter.drawPath(line);
 
   // Keyframe marks above the band, flags below.
@@ -311,6 +311,7 @@ void TimelineStrip::DrawLegend(QPainter& painter) const {
     const bool shown = item(annotation::ToString(state), [&](int x0) {
       painter.fillRect(QRect(x0, mid - 5, 10, 10), ColorOf(state));
       painter.setPen(QColor(0, 0, 0, 60));
+      painter.setBrush(Qt::NoBrush);
       painter.drawRect(QRect(x0, mid - 5, 9, 9));
     });
     if (!shown) return;

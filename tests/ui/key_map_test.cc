@@ -139,6 +139,9 @@ TEST_F(KeyMapTest, TheSettingsDialogTakesAPressedKeyRefusesATakenOneAndResets) {
   EXPECT_TRUE(dialog.message().contains("Track Forward")) << dialog.message().toStdString();
   EXPECT_EQ(keys->Keys(kNextUnreviewed), QList<QKeySequence>{QKeySequence("U")});
   EXPECT_EQ(edit->keySequence(), QKeySequence("U"));
+  if (qEnvironmentVariableIsSet("RGBD_UI_SCREENSHOTS")) {
+    dialog.grab().save(qEnvironmentVariable("RGBD_UI_SCREENSHOTS") + "/key_conflict.png");
+  }
 
   ASSERT_TRUE(press(Qt::Key_Y));
   EXPECT_EQ(keys->Keys(kNextUnreviewed), QList<QKeySequence>{QKeySequence("Y")});
@@ -152,6 +155,18 @@ TEST_F(KeyMapTest, TheSettingsDialogTakesAPressedKeyRefusesATakenOneAndResets) {
     QTest::qWait(100);
     help.grab().save(qEnvironmentVariable("RGBD_UI_SCREENSHOTS") + "/shortcuts_help.png");
   }
+
+  // The filter keeps the matching rows (it is a text field: the keys type).
+  auto* filter = dialog.findChild<QLineEdit*>("keyFilter");
+  auto* table = dialog.findChild<QTableWidget*>("keyTable");
+  ASSERT_NE(filter, nullptr);
+  ASSERT_NE(table, nullptr);
+  filter->setFocus();
+  QTest::keyClicks(filter, "unrev");
+  int shown = 0;
+  for (int row = 0; row < table->rowCount(); ++row) shown += !table->isRowHidden(row);
+  EXPECT_EQ(shown, 2);  // next and previous unreviewed frame
+  EXPECT_EQ(keys->Keys(kNextUnreviewed), QList<QKeySequence>{QKeySequence("Y")});
 
   auto* reset_all = dialog.findChild<QPushButton*>("resetAllKeys");
   ASSERT_NE(reset_all, nullptr);
