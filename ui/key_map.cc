@@ -75,7 +75,8 @@ bool KeyMap::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() == QEvent::ShortcutOverride && IsTextField(watched)) {
     auto* key = static_cast<QKeyEvent*>(event);
     const auto chords = Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier;
-    if (!(key->modifiers() & chords)) {
+    const bool function_key = key->key() >= Qt::Key_F1 && key->key() <= Qt::Key_F35;
+    if (!(key->modifiers() & chords) && !function_key) {
       key->accept();  // the key goes to the field as a key press
       return true;
     }

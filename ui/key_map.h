@@ -19,7 +19,7 @@ namespace rgbd::ui {
 // It also keeps shortcuts out of text fields: while a line edit, text edit,
 // spin box or key sequence editor has the focus, keys without Ctrl, Alt or
 // Meta go to the field (letters, Space, Return, arrows, Delete), not to the
-// window's actions.
+// window's actions; function keys (F1: help) still reach the window.
 class KeyMap : public QObject {
   Q_OBJECT
 

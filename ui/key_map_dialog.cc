@@ -1,6 +1,7 @@
 #include "ui/key_map_dialog.h"
 
 #include <QAction>
+#include <QColor>
 #include <QDialogButtonBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -114,6 +115,15 @@ void KeyMapDialog::Refill() {
       QFont bold = key->font();
       bold.setBold(true);
       key->setFont(bold);
+    }
+    // A key two actions share (a settings file from another version, say)
+    // works for neither.
+    for (const QKeySequence& k : current) {
+      if (const KeyMap::Entry* other = keys_->ConflictOf(entry.id, k)) {
+        key->setForeground(QColor(198, 40, 40));
+        key->setToolTip(tr("%1 is also the key of %2: neither works until one changes.")
+                            .arg(k.toString(QKeySequence::NativeText), KeyMap::Title(*other)));
+      }
     }
     table_->setItem(row, 2, key);
     table_->setItem(row, 3, new QTableWidgetItem(KeyMap::ToText(entry.defaults)));

@@ -175,6 +175,27 @@ TEST_F(KeyMapTest, TheSettingsDialogTakesAPressedKeyRefusesATakenOneAndResets) {
   EXPECT_FALSE(QSettings().contains("keys/" + kNextUnreviewed));
 }
 
+TEST_F(KeyMapTest, AStoredKeyAnotherActionHasIsReportedAndMarked) {
+  // Settings from elsewhere giving Next Unreviewed Frame the key of Next Frame.
+  QSettings().setValue("keys/" + kNextUnreviewed, "F");
+  MainWindow window;
+  const QStringList conflicts = window.keyMap()->Conflicts();
+  ASSERT_EQ(conflicts.size(), 1);
+  EXPECT_TRUE(conflicts[0].startsWith("F: ")) << conflicts[0].toStdString();
+  EXPECT_TRUE(conflicts[0].contains("Next Unreviewed Frame"));
+  KeyMapDialog dialog(window.keyMap());
+  auto* table = dialog.findChild<QTableWidget*>("keyTable");
+  ASSERT_NE(table, nullptr);
+  int marked = 0;
+  for (int row = 0; row < table->rowCount(); ++row) {
+    marked += !table->item(row, 2)->toolTip().isEmpty();
+  }
+  EXPECT_EQ(marked, 2);  // both actions
+  // Resetting one of them ends it.
+  window.keyMap()->ResetToDefaults(kNextUnreviewed);
+  EXPECT_TRUE(window.keyMap()->Conflicts().isEmpty());
+}
+
 // Drags with the left button from one image position to another.
 void Drag(FrameView* view, QPointF from, QPointF to) {
   const QPoint a = view->ImageToWidget(from).toPoint();
