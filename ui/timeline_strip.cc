@@ -299,7 +299,7 @@ void TimelineStrip::DrawLegend(QPainter& painter) const {
   int x = Track().left();
   const int right = Track().right();
   const auto item = [&](const QString& text, const std::function<void(int)>& swatch) {
-    const int w = 14 + metrics.horizontalAdvance(text) + 14;
+    const int w = 14 + metrics.horizontalAdvance(text) + 10;
     if (x + w > right) return false;
     swatch(x);
     painter.setPen(palette().color(QPalette::WindowText));

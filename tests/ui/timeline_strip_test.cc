@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QHelpEvent>
+#include <QApplication>
 #include <QSignalSpy>
+#include <QToolTip>
 // Mouse moves as real events (the offscreen platform does not make them).
 #define QTEST_QPA_MOUSE_HANDLING
 #include <QTest>
@@ -167,6 +170,52 @@ TEST_F(TimelineStripTest, WithMoreFramesThanPixelsASingleConfirmedFrameStaysVisi
   ASSERT_EQ(requested.count(), 1);
   EXPECT_EQ(requested.at(0).at(0).toInt(), 5000);
   EXPECT_EQ(strip.FrameAt(x + 1), 5050);
+}
+
+TEST_F(TimelineStripTest, TheTooltipNamesTheFrameUnderTheMouse) {
+  strip.SetTrack(TenFrames());
+  strip.SetFlagged({5});
+  const QPoint at(strip.XOf(5), BandY());
+  QHelpEvent help(QEvent::ToolTip, at, strip.mapToGlobal(at));
+  QApplication::sendEvent(&strip, &help);
+  EXPECT_TRUE(QToolTip::text().startsWith("Frame 6: proposed · confidence 0.50 · flagged"))
+      << QToolTip::text().toStdString();
+  QToolTip::hideText();
+}
+
+// A long sequence as an annotator would leave it, for a look at the
+// aggregation (RGBD_UI_SCREENSHOTS=DIR saves it); the assertions check the
+// runs' colours.
+TEST_F(TimelineStripTest, ALongSequenceShowsItsRuns) {
+  annotation::AnnotationTrack track(10000);
+  for (int i = 0; i < 10000; ++i) {
+    FrameAnnotation f = Frame(Visibility::kVisible, Provenance::kManual, i % 500 == 0);
+    if (i >= 2000 && i < 2600) f = Frame(Visibility::kFullyOccluded, Provenance::kManual);
+    if (i >= 4000 && i < 6000) {
+      f = Frame(Visibility::kVisible, Provenance::kUnreviewedProposal, false,
+                0.9 - 0.6 * (i - 4000) / 2000.0);
+    }
+    if (i >= 6000 && i < 7000) f = Frame(Visibility::kVisible, Provenance::kInterpolated);
+    if (i >= 8000) f = FrameAnnotation{};
+    track.Set(i, f);
+  }
+  track.Set(3000, Frame(Visibility::kOutOfView, Provenance::kManual));
+  strip.resize(916, strip.sizeHint().height());  // 900 pixels, 11.1 frames each
+  strip.SetTrack(track);
+  strip.SetFlagged({1234, 7777});
+  strip.SetCurrent(4500);
+  if (qEnvironmentVariableIsSet("RGBD_UI_SCREENSHOTS")) {
+    strip.grab().save(qEnvironmentVariable("RGBD_UI_SCREENSHOTS") + "/timeline_10000.png");
+  }
+  const QImage image = strip.grab().toImage();
+  const auto state_at = [&](int frame) { return QColor(image.pixel(strip.XOf(frame), BandY())); };
+  EXPECT_EQ(state_at(1000), TimelineStrip::ColorOf(TimelineState::kConfirmed));
+  EXPECT_EQ(state_at(2300), TimelineStrip::ColorOf(TimelineState::kOccluded));
+  // A single out-of-view frame among confirmed ones outranks nothing: hidden.
+  EXPECT_EQ(state_at(3000), TimelineStrip::ColorOf(TimelineState::kConfirmed));
+  EXPECT_EQ(state_at(5000), TimelineStrip::ColorOf(TimelineState::kProposed));
+  EXPECT_EQ(state_at(6500), TimelineStrip::ColorOf(TimelineState::kInterpolated));
+  EXPECT_EQ(state_at(9000), TimelineStrip::ColorOf(TimelineState::kUnreviewed));
 }
 
 }  // namespace
