@@ -12,8 +12,11 @@ class DepthHistogramPanel;
 class FailureInspector;
 class FrameView;
 class JobRunner;
+class KeyMap;
 class LogPanel;
 class SequenceController;
+class TimelineController;
+class TimelineStrip;
 
 // The annotator's main window: builds the menus and wires actions to the
 // controllers and views; it holds no data of its own.
@@ -37,6 +40,10 @@ class MainWindow : public QMainWindow {
   DepthHistogramPanel* depthPanel() const { return depth_panel_; }
   JobRunner* jobs() const { return jobs_; }
   FailureInspector* inspector() const { return inspector_; }
+
+  KeyMap* keyMap() const { return keys_; }
+  TimelineStrip* timeline() const { return timeline_; }
+  TimelineController* timelineController() const { return timeline_controller_; }
   QStringList recentSequences() const;
 
  protected:
@@ -49,6 +56,8 @@ class MainWindow : public QMainWindow {
   void BuildNavigationBar();
   void BuildAnnotationActions(QMenu* file, QMenu* edit, QMenu* annotate);
   void ShowExportDialog(const QString& format);
+  void ShowImportDialog(const QString& format);
+  void ShowKeyMapDialog();
   void TrackForward();
   // Replaces the current frame's box by the region agreeing with its
   // target depth (tracking::TightenToDepth), as one manual edit.
@@ -82,6 +91,10 @@ class MainWindow : public QMainWindow {
   LogPanel* log_;
   DepthHistogramPanel* depth_panel_;
   FailureInspector* inspector_;
+
+  KeyMap* keys_;
+  TimelineStrip* timeline_;
+  TimelineController* timeline_controller_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;

@@ -13,3 +13,7 @@ rgbd_test(NAME ui_image_convert_test SOURCES image_convert_test.cc LIBS ${UI_TES
 rgbd_test(NAME ui_annotation_controller_test SOURCES annotation_controller_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_depth_histogram_panel_test SOURCES depth_histogram_panel_test.cc LIBS ${UI_TEST_LIBS} Qt5::Charts MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_results_overlay_test SOURCES results_overlay_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
+
+rgbd_test(NAME ui_timeline_strip_test SOURCES timeline_strip_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
+rgbd_test(NAME ui_timeline_controller_test SOURCES timeline_controller_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
+rgbd_test(NAME ui_key_map_test SOURCES key_map_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)

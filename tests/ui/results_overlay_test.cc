@@ -25,6 +25,7 @@
 #include "tracking/ptb_format.h"
 #include "ui/failure_inspector.h"
 #include "ui/failure_plot.h"
+#include "ui/key_map.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/main_window.h"
@@ -378,7 +379,7 @@ TEST_F(ResultsOverlayTest, RunsATrackerFromTheGuiAndShowsItsResults) {
 }
 
 TEST_F(ResultsOverlayTest, TheShortcutListHasTheFailureKeys) {
-  ShortcutsDialog dialog(window.menuBar()->actions());
+  ShortcutsDialog dialog(*window.keyMap());
   auto* table = dialog.findChild<QTableWidget*>("shortcutTable");
   ASSERT_NE(table, nullptr);
   QStringList keys;
