@@ -12,6 +12,7 @@ add_library(rgbd_tracking
   sequence.cc
   sequence_info.cc
   text_io.cc
+  thread_rand.cc
   tum_format.cc
   vot_format.cc
   # Synthetic RGBD scenes with exact ground truth.

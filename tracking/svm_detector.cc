@@ -4,13 +4,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include <Eigen/Core>
 #include <linear.h>
+
+#include "tracking/thread_rand.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -246,17 +247,11 @@ void SvmDetector::Retrain() {
     throw std::logic_error(std::string("liblinear: ") + error);
   }
   std::unique_ptr<model, ModelDeleter> m;
-  {
-    // liblinear's dual coordinate descent visits the samples in an order
-    // drawn from the C library's rand(), a process-wide generator: seeded
-    // here under one lock, every training gives the same model whatever ran
-    // before it and on whichever thread (a tracker's boxes would otherwise
-    // depend on the history of the process).
-    static std::mutex rand_mutex;
-    const std::lock_guard<std::mutex> lock(rand_mutex);
-    std::srand(static_cast<unsigned>(options_.seed));
-    m.reset(train(&prob, &param));
-  }
+  // liblinear's dual coordinate descent visits the samples in an order
+  // drawn from rand(): seeded here, every training gives the same model
+  // whatever ran before it (the generator is per thread: thread_rand.h).
+  SeedThreadRand(static_cast<unsigned>(options_.seed));
+  m.reset(train(&prob, &param));
   int model_labels[2] = {0, 0};
   get_labels(m.get(), model_labels);
   const int positive_index = model_labels[0] == 1 ? 0 : 1;

@@ -14,6 +14,7 @@
 
 #include "tracking/data_error.h"
 #include "tracking/dataset.h"
+#include "tracking/thread_rand.h"
 
 namespace rgbd::tracking {
 
@@ -47,6 +48,9 @@ std::optional<TrackRun> RunTracker(Tracker& tracker,
   const int length = sequence.Length();
   if (length == 0) return run;
   const Box init = InitBox(sequence.Info());
+  // OpenCV's legacy trackers draw from rand(): every run starts from the
+  // state of a fresh thread, so its boxes do not depend on what ran before.
+  SeedThreadRand(1);
   tracker.Init(*sequence.Frame(0), init);
   run.results.reserve(length);
   run.results.push_back({init, 1.0});

@@ -13,6 +13,7 @@ foreach(name
     sequence
     sequence_info
     text_io
+    thread_rand
     tum_format
     vot_format
     synth_scene
