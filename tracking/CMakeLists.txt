@@ -31,6 +31,8 @@ add_library(rgbd_tracking
   flow_tracker.cc
   depth_model.cc
   baseline_tracker.cc
+  # The annotator's 3D view, without VTK.
+  point_cloud.cc
 )
 target_link_libraries(rgbd_tracking
   PUBLIC

@@ -29,6 +29,7 @@ foreach(name
     tracker
     opencv_trackers
     track_job
+    point_cloud
   )
   rgbd_test(NAME tracking_${name}_test SOURCES ${name}_test.cc LIBS ${TRACKING_TEST_LIBS})
 endforeach()
