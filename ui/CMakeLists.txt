@@ -11,6 +11,7 @@ add_library(rgbd_ui
   job_runner.cc
   log_panel.cc
   main_window.cc
+  point_cloud_view.cc
   report_charts.cc
   sequence_controller.cc
   resources.cc

@@ -32,6 +32,7 @@
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/log_panel.h"
+#include "ui/point_cloud_view.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
 
@@ -50,7 +51,8 @@ MainWindow::MainWindow(QWidget* parent)
       jobs_(new JobRunner(this)),
       view_(new FrameView(this)),
       log_(new LogPanel(this)),
-      depth_panel_(new DepthHistogramPanel(this)) {
+      depth_panel_(new DepthHistogramPanel(this)),
+      point_cloud_(new PointCloudView(this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -74,6 +76,15 @@ MainWindow::MainWindow(QWidget* parent)
   depth_dock->setWidget(depth_panel_);
   addDockWidget(Qt::RightDockWidgetArea, depth_dock);
   resizeDocks({depth_dock}, {340}, Qt::Horizontal);
+  // A tab beside the depth panel, closed until asked for: it needs OpenGL,
+  // and it only computes while shown.
+  auto* cloud_dock = new QDockWidget(tr("3D"), this);
+  cloud_dock->setObjectName("pointCloudDock");
+  cloud_dock->setWidget(point_cloud_);
+  addDockWidget(Qt::RightDockWidgetArea, cloud_dock);
+  tabifyDockWidget(depth_dock, cloud_dock);
+  cloud_dock->hide();
+  depth_dock->raise();
 
   cursor_label_ = new QLabel(this);
   sequence_label_ = new QLabel(tr("no sequence"), this);
@@ -84,6 +95,14 @@ MainWindow::MainWindow(QWidget* parent)
   log_dock->toggleViewAction()->setShortcut(QKeySequence("Ctrl+L"));
   findChild<QMenu*>("viewMenu")->addAction(log_dock->toggleViewAction());
   findChild<QMenu*>("viewMenu")->addAction(depth_dock->toggleViewAction());
+  QAction* show_3d = cloud_dock->toggleViewAction();
+  show_3d->setText(tr("&3D View"));
+  show_3d->setShortcut(QKeySequence("Ctrl+3"));
+  findChild<QMenu*>("viewMenu")->addAction(show_3d);
+  // Opened as a tab, it comes to the front.
+  connect(show_3d, &QAction::triggered, cloud_dock, [cloud_dock](bool on) {
+    if (on) cloud_dock->raise();
+  });
 
   connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);
   connect(controller_, &SequenceController::frameChanged, this, &MainWindow::OnFrameChanged);
@@ -92,6 +111,7 @@ MainWindow::MainWindow(QWidget* parent)
   // Live while a box is dragged; back to the kept box when the drag ends
   // (the controller may refuse the edit).
   connect(view_, &FrameView::boxDragged, depth_panel_, &DepthHistogramPanel::SetBox);
+  connect(view_, &FrameView::boxDragged, point_cloud_, &PointCloudView::SetBox);
   connect(view_, &FrameView::boxEdited, this, &MainWindow::RefreshDepthPanel);
   connect(annotation_, &AnnotationController::sessionChanged, this, [this] {
     view_->SetEditable(annotation_->session() != nullptr);
@@ -335,6 +355,7 @@ void MainWindow::RefreshDepthPanel() {
     if (index >= 0 && index < static_cast<int>(truth.size())) box = truth[index];
   }
   depth_panel_->SetInput(frame, box);
+  point_cloud_->SetInput(frame, box);
 }
 
 void MainWindow::RefreshAnnotation() {
@@ -513,6 +534,7 @@ void MainWindow::OnFrameChanged(int index) {
   if (!frame) {
     view_->SetMessage(tr("Frame %1 could not be read.").arg(index + 1));
     depth_panel_->SetInput(nullptr, std::nullopt);
+    point_cloud_->SetInput(nullptr, std::nullopt);
     return;
   }
   view_->SetFrame(frame);

@@ -12,6 +12,7 @@ class DepthHistogramPanel;
 class FrameView;
 class JobRunner;
 class LogPanel;
+class PointCloudView;
 class SequenceController;
 
 // The annotator's main window: builds the menus and wires actions to the
@@ -34,6 +35,7 @@ class MainWindow : public QMainWindow {
   AnnotationController* annotation() const { return annotation_; }
   FrameView* frameView() const { return view_; }
   DepthHistogramPanel* depthPanel() const { return depth_panel_; }
+  PointCloudView* pointCloudView() const { return point_cloud_; }
   JobRunner* jobs() const { return jobs_; }
   QStringList recentSequences() const;
 
@@ -56,8 +58,8 @@ class MainWindow : public QMainWindow {
   void ShowJobProgress(const QString& text);
   // Shows the current frame's annotation in the view and the labels.
   void RefreshAnnotation();
-  // Shows the current frame's box (the annotation's, else the ground truth)
-  // in the depth panel.
+  // Shows the current frame and its box (the annotation's, else the ground
+  // truth) in the depth panel and the 3D view.
   void RefreshDepthPanel();
   void UpdateTitle();
   // Enables Undo / Redo and names what they would undo / redo.
@@ -77,6 +79,7 @@ class MainWindow : public QMainWindow {
   FrameView* view_;
   LogPanel* log_;
   DepthHistogramPanel* depth_panel_;
+  PointCloudView* point_cloud_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;

@@ -12,3 +12,5 @@ rgbd_test(NAME ui_html_report_test SOURCES html_report_test.cc LIBS ${UI_TEST_LI
 rgbd_test(NAME ui_image_convert_test SOURCES image_convert_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_annotation_controller_test SOURCES annotation_controller_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_depth_histogram_panel_test SOURCES depth_histogram_panel_test.cc LIBS ${UI_TEST_LIBS} Qt5::Charts MAIN rgbd_ui_test_main LABELS gui)
+# Renders with OpenGL: under xvfb-run (see rgbd_test's XVFB).
+rgbd_test(NAME ui_point_cloud_view_test SOURCES point_cloud_view_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui XVFB)
