@@ -6,15 +6,19 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/command.h"
 
 #ifdef RGBD_WITH_GUI
+#include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QTimer>
 
 #include "ui/frame_view.h"
 #include "ui/main_window.h"
+#include "ui/point_cloud_view.h"
 #include "ui/resources.h"
 #include "ui/sequence_controller.h"
 #endif
@@ -29,6 +33,8 @@ struct AnnotateOptions {
   std::string screenshot;  // save the window here once the sequence shows, then quit
   int frame = 1;            // 1-based frame to show first
   std::string view = "color";
+  bool show_3d = false;     // open the 3D dock
+  std::vector<double> orbit_3d;  // then orbit its camera: azimuth, elevation (degrees)
 };
 
 std::filesystem::path DefaultDemoDir() {
@@ -64,6 +70,7 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
                  "DIR   (see rgbdtrack --help)\n";
     return 2;
   }
+  ui::SetDefaultSurfaceFormatFor3d();  // before the QApplication, as VTK requires
   QApplication application(argc, argv);
   QApplication::setOrganizationName("rgbdtrack");
   QApplication::setApplicationName("rgbdtrack");
@@ -83,6 +90,13 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
         {"blend", ui::FrameView::Mode::kBlend},
         {"side", ui::FrameView::Mode::kSideBySide}};
     window.frameView()->SetMode(modes.at(options.view));
+    if (options.show_3d) {
+      auto* dock = window.findChild<QDockWidget*>("pointCloudDock");
+      if (dock && !dock->isVisible()) dock->toggleViewAction()->trigger();
+      if (options.orbit_3d.size() == 2) {
+        window.pointCloudView()->Orbit(options.orbit_3d[0], options.orbit_3d[1]);
+      }
+    }
   };
   if (window.controller()->IsOpen()) {
     show_first();
@@ -135,6 +149,11 @@ void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** ar
   sub->add_option("--view", options->view, "View: color, depth, blend or side (by side)")
       ->check(CLI::IsMember({"color", "depth", "blend", "side"}))
       ->capture_default_str();
+  sub->add_flag("--show-3d", options->show_3d, "Open the 3D view (also View > 3D View)");
+  sub->add_option("--orbit-3d", options->orbit_3d,
+                  "With --show-3d: orbit the 3D camera by AZIMUTH ELEVATION degrees "
+                  "(scripted screenshots)")
+      ->expected(2);
   sub->add_option("--screenshot", options->screenshot,
                   "Save a PNG of the window once the sequence shows, then quit");
   sub->callback([&action, options, &argc, argv] {

@@ -99,9 +99,13 @@ MainWindow::MainWindow(QWidget* parent)
   show_3d->setText(tr("&3D View"));
   show_3d->setShortcut(QKeySequence("Ctrl+3"));
   findChild<QMenu*>("viewMenu")->addAction(show_3d);
-  // Opened as a tab, it comes to the front.
-  connect(show_3d, &QAction::triggered, cloud_dock, [cloud_dock](bool on) {
-    if (on) cloud_dock->raise();
+  // Opened as a tab, it comes to the front, with room for a 3D view.
+  connect(show_3d, &QAction::triggered, cloud_dock, [this, cloud_dock](bool on) {
+    if (!on) return;
+    cloud_dock->raise();
+    if (!cloud_dock->isFloating() && cloud_dock->width() < 480) {
+      resizeDocks({cloud_dock}, {480}, Qt::Horizontal);
+    }
   });
 
   connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);

@@ -313,22 +313,35 @@ void PointCloudView::ResetView() {
   if (!frame_ || !frame_->camera.Check()) return;
   camera_placed_ = true;
   const tracking::Intrinsics& k = frame_->camera;
-  double focus_m = 2.0;
-  if (target_.IsValid()) {
-    focus_m = target_.mean_mm / 1000.0;
+  // Orbit and zoom centre on the target's points (their centroid), else on
+  // the middle of the cloud straight ahead.
+  Eigen::Vector3d focus(0.0, 0.0, 2.0);
+  if (targetCount() > 0) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < cloud_.labels.size(); ++i) {
+      if (cloud_.labels[i] == tracking::PointLabel::kTarget) sum += cloud_.xyz[i].cast<double>();
+    }
+    focus = sum / targetCount();
   } else if (cloud_.Size() > 0) {
     std::vector<float> z(cloud_.xyz.size());
     std::transform(cloud_.xyz.begin(), cloud_.xyz.end(), z.begin(),
                    [](const Eigen::Vector3f& p) { return p.z(); });
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
-    focus_m = z[z.size() / 2];
+    focus.z() = z[z.size() / 2];
   }
   vtkCamera* camera = vtk_->renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 0.0);
-  // Looking at the principal point's ray; y down, as in the image.
-  camera->SetFocalPoint(0.0, 0.0, focus_m);
-  camera->SetViewUp(0.0, -1.0, 0.0);
-  camera->SetViewAngle(2.0 * std::atan(0.5 * k.height / k.fy) * 180.0 / kPi);
+  camera->SetFocalPoint(focus.x(), focus.y(), focus.z());
+  camera->SetViewUp(0.0, -1.0, 0.0);  // y down, as in the image
+  camera->OrthogonalizeViewUp();
+  // The colour camera's field of view, along the axis that fills the view
+  // first: the whole image shows when the target is central.
+  const double view_aspect = static_cast<double>(std::max(1, vtk_->widget->width())) /
+                             std::max(1, vtk_->widget->height());
+  const bool horizontal = view_aspect < static_cast<double>(k.width) / k.height;
+  camera->SetUseHorizontalViewAngle(horizontal);
+  camera->SetViewAngle(2.0 * std::atan(horizontal ? 0.5 * k.width / k.fx : 0.5 * k.height / k.fy) *
+                       180.0 / kPi);
   vtk_->renderer->ResetCameraClippingRange();
   RenderIfVisible();
 }

@@ -40,9 +40,9 @@ class PointCloudView : public QWidget {
   // A new box on the same frame, e.g. while it is dragged.
   void SetBox(std::optional<tracking::Box> box);
 
-  // Back to the sensor's viewpoint: at the origin, looking down +z, y down,
-  // the colour camera's field of view, orbiting about the target (else the
-  // cloud's middle).
+  // Back to the sensor's viewpoint: at the origin, y down, the colour
+  // camera's field of view, looking at the target's points (the orbit's
+  // centre), or down +z at the cloud's median depth when there is no target.
   void ResetView();
   // Orbits the camera about its focal point (degrees), as a drag would.
   void Orbit(double azimuth_deg, double elevation_deg);

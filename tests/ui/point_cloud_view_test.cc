@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QGuiApplication>
 #include <QImage>
 #include <QTest>
@@ -119,6 +120,14 @@ TEST_F(PointCloudViewTest, BuildsTheExpectedPointsOfASyntheticFrame) {
 TEST_F(PointCloudViewTest, RendersTheCloudWithTheTargetAndOccluderTints) {
   view.SetInput(MakeFrame(), kBox);
   const QImage image = view.RenderToImage();
+  // Not asserted: a warm render and read-back (the first compiles shaders).
+  for (int i = 0; i < 3; ++i) {
+    QElapsedTimer timer;
+    timer.start();
+    view.RenderToImage();
+    std::cout << "render and read back " << image.width() << "x" << image.height() << ": "
+              << timer.nsecsElapsed() / 1e6 << " ms\n";
+  }
   ASSERT_FALSE(image.isNull());
   EXPECT_GE(image.width(), 400);
   const PixelCounts n = CountPixels(image);
