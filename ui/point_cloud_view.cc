@@ -234,8 +234,8 @@ void PointCloudView::Recompute() {
     text += tr(" · %1 ms").arg(build_ms_ + upload_ms_, 0, 'f', 1);
     status_->setText(text);
   }
-  if (!camera_placed_ && cloud_.Size() > 0) {
-    ResetView();  // the first cloud: from the sensor
+  if (cloud_.Size() > 0 && (!camera_placed_ || !(frame_->camera == placed_for_))) {
+    ResetView();  // the first cloud, or another camera: from the sensor
   } else {
     RenderIfVisible();
   }
@@ -312,6 +312,7 @@ void PointCloudView::Upload() {
 void PointCloudView::ResetView() {
   if (!frame_ || !frame_->camera.Check()) return;
   camera_placed_ = true;
+  placed_for_ = frame_->camera;
   const tracking::Intrinsics& k = frame_->camera;
   // Orbit and zoom centre on the target's points (their centroid), else on
   // the middle of the cloud straight ahead.

@@ -86,6 +86,7 @@ class PointCloudView : public QWidget {
   bool stale_ = true;
   bool highlight_ = true;
   bool camera_placed_ = false;
+  tracking::Intrinsics placed_for_;  // the camera of the last Reset view
   double build_ms_ = 0.0;
   double upload_ms_ = 0.0;
 
