@@ -74,37 +74,14 @@ struct PointCloudView::Vtk {
 
 PointCloudView::PointCloudView(QWidget* parent)
     : QWidget(parent),
-      vtk_(std::make_unique<Vtk>()),
+      canvas_(new QWidget(this)),
       status_(new QLabel(this)),
       point_size_(new QSpinBox(this)),
       highlight_box_(new QCheckBox(tr("Highlight"), this)) {
   setObjectName("pointCloudView");
   setMinimumSize(260, 220);
-  Vtk& v = *vtk_;
-  v.widget = new QVTKOpenGLNativeWidget(this);
-  v.widget->setObjectName("pointCloudVtkWidget");
-  v.widget->setRenderWindow(v.window);
-  v.window->AddRenderer(v.renderer);
-  v.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
-  v.window->GetInteractor()->SetInteractorStyle(v.style);
-
-  v.cloud_mapper->SetInputData(v.cloud);
-  v.cloud_mapper->SetColorModeToDirectScalars();
-  v.cloud_mapper->SetScalarModeToUsePointData();
-  v.cloud_mapper->ScalarVisibilityOn();
-  v.cloud_actor->SetMapper(v.cloud_mapper);
-  v.cloud_actor->GetProperty()->SetLighting(false);  // points have no normals
-  v.cloud_actor->GetProperty()->SetPointSize(2.0f);
-  v.renderer->AddActor(v.cloud_actor);
-
-  v.frustum_mapper->SetInputData(v.frustum);
-  v.frustum_mapper->ScalarVisibilityOff();
-  v.frustum_actor->SetMapper(v.frustum_mapper);
-  v.frustum_actor->GetProperty()->SetLighting(false);
-  v.frustum_actor->GetProperty()->SetColor(1.0, 0.85, 0.2);
-  v.frustum_actor->GetProperty()->SetLineWidth(2.0f);
-  v.frustum_actor->VisibilityOff();
-  v.renderer->AddActor(v.frustum_actor);
+  auto* canvas_layout = new QVBoxLayout(canvas_);
+  canvas_layout->setContentsMargins(0, 0, 0, 0);
 
   auto* reset = new QPushButton(tr("Reset view"), this);
   reset->setObjectName("resetViewButton");
@@ -129,7 +106,7 @@ PointCloudView::PointCloudView(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
-  layout->addWidget(v.widget, 1);
+  layout->addWidget(canvas_, 1);
   layout->addLayout(controls);
   layout->addWidget(status_);
 
@@ -141,6 +118,40 @@ PointCloudView::PointCloudView(QWidget* parent)
 }
 
 PointCloudView::~PointCloudView() = default;
+
+void PointCloudView::EnsureVtk() {
+  if (vtk_) return;
+  vtk_ = std::make_unique<Vtk>();
+  Vtk& v = *vtk_;
+  v.widget = new QVTKOpenGLNativeWidget(canvas_);
+  v.widget->setObjectName("pointCloudVtkWidget");
+  v.widget->setRenderWindow(v.window);
+  v.window->AddRenderer(v.renderer);
+  v.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+  v.window->GetInteractor()->SetInteractorStyle(v.style);
+
+  v.cloud_mapper->SetInputData(v.cloud);
+  v.cloud_mapper->SetColorModeToDirectScalars();
+  v.cloud_mapper->SetScalarModeToUsePointData();
+  v.cloud_mapper->ScalarVisibilityOn();
+  v.cloud_actor->SetMapper(v.cloud_mapper);
+  v.cloud_actor->GetProperty()->SetLighting(false);  // points have no normals
+  v.cloud_actor->GetProperty()->SetPointSize(static_cast<float>(point_size_->value()));
+  v.renderer->AddActor(v.cloud_actor);
+
+  v.frustum_mapper->SetInputData(v.frustum);
+  v.frustum_mapper->ScalarVisibilityOff();
+  v.frustum_actor->SetMapper(v.frustum_mapper);
+  v.frustum_actor->GetProperty()->SetLighting(false);
+  v.frustum_actor->GetProperty()->SetColor(1.0, 0.85, 0.2);
+  v.frustum_actor->GetProperty()->SetLineWidth(2.0f);
+  v.frustum_actor->VisibilityOff();
+  v.renderer->AddActor(v.frustum_actor);
+
+  canvas_->layout()->addWidget(v.widget);
+  canvas_->layout()->activate();  // its size now: Reset view reads it
+  v.widget->show();
+}
 
 void PointCloudView::SetInput(std::shared_ptr<const tracking::RgbdFrame> frame,
                               std::optional<tracking::Box> box) {
@@ -160,6 +171,7 @@ void PointCloudView::SetPointSize(int pixels) {
     point_size_->setValue(pixels);  // comes back here through valueChanged
     return;
   }
+  if (!vtk_) return;  // applied when it is made
   vtk_->cloud_actor->GetProperty()->SetPointSize(static_cast<float>(pixels));
   RenderIfVisible();
 }
@@ -176,7 +188,9 @@ void PointCloudView::SetHighlight(bool on) {
 
 void PointCloudView::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
-  if (stale_) Recompute();
+  const bool first = !vtk_;
+  EnsureVtk();
+  if (stale_ || first) Recompute();
 }
 
 void PointCloudView::Update() {
@@ -242,6 +256,7 @@ void PointCloudView::Recompute() {
 }
 
 void PointCloudView::Upload() {
+  if (!vtk_) return;  // shown for the first time: Recompute uploads
   Vtk& v = *vtk_;
   const vtkIdType n = cloud_.Size();
   vtkNew<vtkPoints> points;
@@ -310,7 +325,7 @@ void PointCloudView::Upload() {
 }
 
 void PointCloudView::ResetView() {
-  if (!frame_ || !frame_->camera.Check()) return;
+  if (!vtk_ || !frame_ || !frame_->camera.Check()) return;
   camera_placed_ = true;
   placed_for_ = frame_->camera;
   const tracking::Intrinsics& k = frame_->camera;
@@ -348,6 +363,7 @@ void PointCloudView::ResetView() {
 }
 
 void PointCloudView::Orbit(double azimuth_deg, double elevation_deg) {
+  if (!vtk_) return;
   vtkCamera* camera = vtk_->renderer->GetActiveCamera();
   camera->Azimuth(azimuth_deg);
   camera->Elevation(elevation_deg);
@@ -357,6 +373,7 @@ void PointCloudView::Orbit(double azimuth_deg, double elevation_deg) {
 }
 
 void PointCloudView::RenderIfVisible() {
+  if (!vtk_) return;
   vtk_->renderer->ResetCameraClippingRange();
   if (isVisible()) vtk_->window->Render();
 }
@@ -364,7 +381,7 @@ void PointCloudView::RenderIfVisible() {
 QImage PointCloudView::RenderToImage() {
   if (stale_ && isVisible()) Recompute();
   RenderIfVisible();
-  return vtk_->widget->grabFramebuffer();
+  return vtk_ ? vtk_->widget->grabFramebuffer() : QImage();
 }
 
 }  // namespace rgbd::ui

@@ -71,12 +71,17 @@ class PointCloudView : public QWidget {
  private:
   struct Vtk;
 
+  // The VTK widget is made on the first show: a QOpenGLWidget switches its
+  // whole window to OpenGL composition, which a window that never shows the
+  // 3D view should not pay for (and Qt's offscreen platform cannot do).
+  void EnsureVtk();
   void Update();
   void Recompute();
   void Upload();
   void RenderIfVisible();
 
-  std::unique_ptr<Vtk> vtk_;
+  std::unique_ptr<Vtk> vtk_;  // null until first shown
+  QWidget* canvas_;           // holds the VTK widget
   std::shared_ptr<const tracking::RgbdFrame> frame_;
   std::optional<tracking::Box> box_;
   tracking::PointCloud cloud_;
