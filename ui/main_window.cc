@@ -440,17 +440,34 @@ void MainWindow::ShowJobProgress(const QString& text) {
   dialog->setWindowModality(Qt::WindowModal);
   dialog->setMinimumDuration(0);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(jobs_, &JobRunner::progressChanged, dialog,
-          [dialog](double f) { dialog->setValue(static_cast<int>(f * 1000)); });
-  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
-  // Closed on the first finished() after it opened: the one of its job.
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(jobs_, &JobRunner::finished, dialog, [this, dialog, connection] {
-    disconnect(*connection);
+  // A modal QProgressDialog's setValue() runs processEvents(), where the
+  // job's finished() can close (and delete) the dialog while setValue() is
+  // still using it; the close then waits until setValue() has returned.
+  struct State {
+    bool in_set_value = false;
+    bool finished = false;
+  };
+  auto state = std::make_shared<State>();
+  const auto close = [this, dialog] {
     dialog->reset();  // stops its timer: it must not show itself again
     dialog->close();
     // The keys go back to the window (not every platform does this itself).
     if (isVisible()) activateWindow();
+  };
+  connect(jobs_, &JobRunner::progressChanged, dialog, [dialog, state, close](double f) {
+    if (state->finished || state->in_set_value) return;
+    state->in_set_value = true;
+    dialog->setValue(static_cast<int>(f * 1000));
+    state->in_set_value = false;
+    if (state->finished) close();
+  });
+  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
+  // Closed on the first finished() after it opened: the one of its job.
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(jobs_, &JobRunner::finished, dialog, [state, close, connection] {
+    disconnect(*connection);
+    state->finished = true;
+    if (!state->in_set_value) close();
   });
 }
 
