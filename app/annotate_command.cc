@@ -11,12 +11,15 @@
 #include "app/command.h"
 
 #ifdef RGBD_WITH_GUI
+#include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QTimer>
 
 #include "ui/failure_inspector.h"
 #include "ui/frame_view.h"
 #include "ui/main_window.h"
+#include "ui/point_cloud_view.h"
 #include "ui/resources.h"
 #include "ui/sequence_controller.h"
 #endif
@@ -33,6 +36,8 @@ struct AnnotateOptions {
   std::string view = "color";
   std::vector<std::string> results;  // PTB results files to inspect over the sequence
   bool compare = false;              // two trackers side by side
+  bool show_3d = false;     // open the 3D dock
+  std::vector<double> orbit_3d;  // then orbit its camera: azimuth, elevation (degrees)
 };
 
 std::filesystem::path DefaultDemoDir() {
@@ -68,6 +73,7 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
                  "DIR   (see rgbdtrack --help)\n";
     return 2;
   }
+  ui::SetDefaultSurfaceFormatFor3d();  // before the QApplication, as VTK requires
   QApplication application(argc, argv);
   QApplication::setOrganizationName("rgbdtrack");
   QApplication::setApplicationName("rgbdtrack");
@@ -95,6 +101,13 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
     if (options.compare) window.inspector()->SetCompare(true);
     // Loading the results may have moved the frame; show the one asked for.
     window.controller()->SetIndex(options.frame - 1);
+    if (options.show_3d) {
+      auto* dock = window.findChild<QDockWidget*>("pointCloudDock");
+      if (dock && !dock->isVisible()) dock->toggleViewAction()->trigger();
+      if (options.orbit_3d.size() == 2) {
+        window.pointCloudView()->Orbit(options.orbit_3d[0], options.orbit_3d[1]);
+      }
+    }
   };
   if (window.controller()->IsOpen()) {
     show_first();
@@ -153,6 +166,11 @@ void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** ar
       ->check(CLI::ExistingFile);
   sub->add_flag("--compare", options->compare,
                 "Show the first two loaded trackers side by side");
+  sub->add_flag("--show-3d", options->show_3d, "Open the 3D view (also View > 3D View)");
+  sub->add_option("--orbit-3d", options->orbit_3d,
+                  "With --show-3d: orbit the 3D camera by AZIMUTH ELEVATION degrees "
+                  "(scripted screenshots)")
+      ->expected(2);
   sub->add_option("--screenshot", options->screenshot,
                   "Save a PNG of the window once the sequence shows, then quit");
   sub->callback([&action, options, &argc, argv] {

@@ -15,6 +15,7 @@ add_library(rgbd_ui
   key_map_dialog.cc
   log_panel.cc
   main_window.cc
+  point_cloud_view.cc
   report_charts.cc
   results_model.cc
   sequence_controller.cc

@@ -35,6 +35,7 @@
 #include "ui/key_map.h"
 #include "ui/key_map_dialog.h"
 #include "ui/log_panel.h"
+#include "ui/point_cloud_view.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
 #include "ui/timeline_controller.h"
@@ -59,7 +60,8 @@ MainWindow::MainWindow(QWidget* parent)
       inspector_(new FailureInspector(controller_, view_, jobs_, this)),
       keys_(new KeyMap(this)),
       timeline_(new TimelineStrip(this)),
-      timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)) {
+      timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)),
+      point_cloud_(new PointCloudView(this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -84,6 +86,15 @@ MainWindow::MainWindow(QWidget* parent)
   depth_dock->setWidget(depth_panel_);
   addDockWidget(Qt::RightDockWidgetArea, depth_dock);
   resizeDocks({depth_dock}, {340}, Qt::Horizontal);
+  // A tab beside the depth panel, closed until asked for: it needs OpenGL,
+  // and it only computes while shown.
+  auto* cloud_dock = new QDockWidget(tr("3D"), this);
+  cloud_dock->setObjectName("pointCloudDock");
+  cloud_dock->setWidget(point_cloud_);
+  addDockWidget(Qt::RightDockWidgetArea, cloud_dock);
+  tabifyDockWidget(depth_dock, cloud_dock);
+  cloud_dock->hide();
+  depth_dock->raise();
 
   cursor_label_ = new QLabel(this);
   sequence_label_ = new QLabel(tr("no sequence"), this);
@@ -94,6 +105,18 @@ MainWindow::MainWindow(QWidget* parent)
   log_dock->toggleViewAction()->setShortcut(QKeySequence("Ctrl+L"));
   findChild<QMenu*>("viewMenu")->addAction(log_dock->toggleViewAction());
   findChild<QMenu*>("viewMenu")->addAction(depth_dock->toggleViewAction());
+  QAction* show_3d = cloud_dock->toggleViewAction();
+  show_3d->setText(tr("&3D View"));
+  show_3d->setShortcut(QKeySequence("Ctrl+3"));
+  findChild<QMenu*>("viewMenu")->addAction(show_3d);
+  // Opened as a tab, it comes to the front, with room for a 3D view.
+  connect(show_3d, &QAction::triggered, cloud_dock, [this, cloud_dock](bool on) {
+    if (!on) return;
+    cloud_dock->raise();
+    if (!cloud_dock->isFloating() && cloud_dock->width() < 480) {
+      resizeDocks({cloud_dock}, {480}, Qt::Horizontal);
+    }
+  });
   keys_->AddMenus(menuBar());  // after the last action with a key
 
   connect(controller_, &SequenceController::opened, this, &MainWindow::OnOpened);
@@ -103,6 +126,7 @@ MainWindow::MainWindow(QWidget* parent)
   // Live while a box is dragged; back to the kept box when the drag ends
   // (the controller may refuse the edit).
   connect(view_, &FrameView::boxDragged, depth_panel_, &DepthHistogramPanel::SetBox);
+  connect(view_, &FrameView::boxDragged, point_cloud_, &PointCloudView::SetBox);
   connect(view_, &FrameView::boxEdited, this, &MainWindow::RefreshDepthPanel);
   connect(annotation_, &AnnotationController::sessionChanged, this, [this] {
     view_->SetEditable(annotation_->session() != nullptr);
@@ -418,6 +442,7 @@ void MainWindow::RefreshDepthPanel() {
     if (index >= 0 && index < static_cast<int>(truth.size())) box = truth[index];
   }
   depth_panel_->SetInput(frame, box);
+  point_cloud_->SetInput(frame, box);
 }
 
 void MainWindow::RefreshAnnotation() {
@@ -498,17 +523,34 @@ void MainWindow::ShowJobProgress(const QString& text) {
   dialog->setWindowModality(Qt::WindowModal);
   dialog->setMinimumDuration(0);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(jobs_, &JobRunner::progressChanged, dialog,
-          [dialog](double f) { dialog->setValue(static_cast<int>(f * 1000)); });
-  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
-  // Closed on the first finished() after it opened: the one of its job.
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(jobs_, &JobRunner::finished, dialog, [this, dialog, connection] {
-    disconnect(*connection);
+  // A modal QProgressDialog's setValue() runs processEvents(), where the
+  // job's finished() can close (and delete) the dialog while setValue() is
+  // still using it; the close then waits until setValue() has returned.
+  struct State {
+    bool in_set_value = false;
+    bool finished = false;
+  };
+  auto state = std::make_shared<State>();
+  const auto close = [this, dialog] {
     dialog->reset();  // stops its timer: it must not show itself again
     dialog->close();
     // The keys go back to the window (not every platform does this itself).
     if (isVisible()) activateWindow();
+  };
+  connect(jobs_, &JobRunner::progressChanged, dialog, [dialog, state, close](double f) {
+    if (state->finished || state->in_set_value) return;
+    state->in_set_value = true;
+    dialog->setValue(static_cast<int>(f * 1000));
+    state->in_set_value = false;
+    if (state->finished) close();
+  });
+  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
+  // Closed on the first finished() after it opened: the one of its job.
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(jobs_, &JobRunner::finished, dialog, [state, close, connection] {
+    disconnect(*connection);
+    state->finished = true;
+    if (!state->in_set_value) close();
   });
 }
 
@@ -596,6 +638,7 @@ void MainWindow::OnFrameChanged(int index) {
   if (!frame) {
     view_->SetMessage(tr("Frame %1 could not be read.").arg(index + 1));
     depth_panel_->SetInput(nullptr, std::nullopt);
+    point_cloud_->SetInput(nullptr, std::nullopt);
     return;
   }
   view_->SetFrame(frame);

@@ -14,6 +14,7 @@ class FrameView;
 class JobRunner;
 class KeyMap;
 class LogPanel;
+class PointCloudView;
 class SequenceController;
 class TimelineController;
 class TimelineStrip;
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   AnnotationController* annotation() const { return annotation_; }
   FrameView* frameView() const { return view_; }
   DepthHistogramPanel* depthPanel() const { return depth_panel_; }
+  PointCloudView* pointCloudView() const { return point_cloud_; }
   JobRunner* jobs() const { return jobs_; }
   FailureInspector* inspector() const { return inspector_; }
 
@@ -67,8 +69,8 @@ class MainWindow : public QMainWindow {
   void ShowJobProgress(const QString& text);
   // Shows the current frame's annotation in the view and the labels.
   void RefreshAnnotation();
-  // Shows the current frame's box (the annotation's, else the ground truth)
-  // in the depth panel.
+  // Shows the current frame and its box (the annotation's, else the ground
+  // truth) in the depth panel and the 3D view.
   void RefreshDepthPanel();
   void UpdateTitle();
   // Enables Undo / Redo and names what they would undo / redo.
@@ -95,6 +97,7 @@ class MainWindow : public QMainWindow {
   KeyMap* keys_;
   TimelineStrip* timeline_;
   TimelineController* timeline_controller_;
+  PointCloudView* point_cloud_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;
