@@ -7,5 +7,6 @@ add_library(rgbd_annotation
   export.cc
   effort.cc
   timeline.cc
+  review.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -107,7 +108,8 @@ std::vector<tracking::NumberedLine> DataLines(const std::string& text) {
   return lines;
 }
 
-void CheckVersion(const tracking::NumberedLine& line, const std::filesystem::path& file) {
+// Returns the version.
+int CheckVersion(const tracking::NumberedLine& line, const std::filesystem::path& file) {
   if (line.text.rfind(kMagic, 0) != 0) {
     throw DataError(
         file.string(), line.number, "not an rgbdtrack annotation (no \"rgbdann\" line)");
@@ -120,6 +122,59 @@ void CheckVersion(const tracking::NumberedLine& line, const std::filesystem::pat
                         " is not supported (this build reads up to " +
                         std::to_string(kAnnotationFormatVersion) + ")");
   }
+  return version;
+}
+
+bool IsFlagLine(const std::string& text) { return text.rfind("flag ", 0) == 0 || text == "flag"; }
+
+// A message on one line: line breaks become spaces; the reader trims.
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return tracking::Trim(text);
+}
+
+// "flag frame=12 kind=size_spike status=open message=width 2.00x ...".
+ReviewFlag ParseFlagLine(const tracking::NumberedLine& line,
+                         int length,
+                         const std::filesystem::path& file) {
+  std::string head = line.text.substr(4);
+  std::string message;
+  const std::size_t at = head.find(" message=");
+  if (at == std::string::npos) {
+    throw DataError(file.string(), line.number, "flag: missing key \"message\" (it comes last)");
+  }
+  message = tracking::Trim(head.substr(at + 9));
+  head = head.substr(0, at);
+  const auto values = SplitWords(tracking::SplitFields(tracking::Trim(head), ' '), file, line.number);
+  for (const auto& [key, value] : values) {
+    if (key != "frame" && key != "kind" && key != "status") {
+      throw DataError(file.string(), line.number, "flag: unknown key \"" + key + "\"");
+    }
+  }
+  ReviewFlag flag;
+  const std::string& frame = Required(values, "frame", file, line.number);
+  const double index = tracking::ParseNumber(frame, file, line.number, "flag frame");
+  if (!(index >= 0 && index < length) || index != std::floor(index)) {
+    throw DataError(file.string(),
+                    line.number,
+                    "flag: frame " + frame + " is not a frame of the track (0-" +
+                        std::to_string(length - 1) + ")");
+  }
+  flag.frame = static_cast<int>(index);
+  const std::string& kind = Required(values, "kind", file, line.number);
+  const auto parsed_kind = ParseFlagKind(kind);
+  if (!parsed_kind) throw DataError(file.string(), line.number, "flag: unknown kind \"" + kind + "\"");
+  flag.kind = *parsed_kind;
+  const std::string& status = Required(values, "status", file, line.number);
+  const auto parsed_status = ParseFlagStatus(status);
+  if (!parsed_status) {
+    throw DataError(file.string(), line.number, "flag: unknown status \"" + status + "\"");
+  }
+  flag.status = *parsed_status;
+  flag.message = message;
+  return flag;
 }
 
 }  // namespace
@@ -220,32 +275,45 @@ FrameAnnotation ParseFrameFields(const std::vector<std::string>& words,
   return frame;
 }
 
-std::string FormatAnnotation(const AnnotationTrack& track) {
+std::string FormatAnnotation(const AnnotationTrack& track,
+                             const std::vector<ReviewFlag>& flags) {
   std::string text =
       std::string(kMagic) + " " + std::to_string(kAnnotationFormatVersion) + "\n";
   text += "length " + std::to_string(track.Length()) + "\n";
   for (int i = 0; i < track.Length(); ++i) {
     text += std::to_string(i) + " " + FormatFrameFields(track.At(i)) + "\n";
   }
+  for (const ReviewFlag& flag : flags) {
+    if (flag.frame < 0 || flag.frame >= track.Length()) {
+      throw std::invalid_argument("FormatAnnotation: a flag on frame " +
+                                  std::to_string(flag.frame) + " outside the track");
+    }
+    text += "flag frame=" + std::to_string(flag.frame) + " kind=" + ToToken(flag.kind) +
+            " status=" + ToToken(flag.status) + " message=" + OneLine(flag.message) + "\n";
+  }
   return text;
 }
 
-AnnotationTrack ParseAnnotation(const std::string& text,
-                                const std::filesystem::path& file) {
+AnnotationFile ParseAnnotationFile(const std::string& text,
+                                   const std::filesystem::path& file) {
   const std::vector<tracking::NumberedLine> lines = DataLines(text);
   if (lines.empty())
     throw DataError(file.string(), "empty file; expected an rgbdtrack annotation");
-  CheckVersion(lines[0], file);
+  const int version = CheckVersion(lines[0], file);
   if (lines.size() < 2)
     throw DataError(file.string(), lines[0].number + 1, "missing \"length\" line");
   const int length = ParseHeaderInt(lines[1], "length", file);
-  const std::size_t frame_lines = lines.size() - 2;
+  std::size_t frame_lines = 0;
+  while (frame_lines + 2 < lines.size() && !IsFlagLine(lines[frame_lines + 2].text)) {
+    ++frame_lines;
+  }
   if (frame_lines < static_cast<std::size_t>(length)) {
     throw DataError(file.string(),
                     "the file ends after " + std::to_string(frame_lines) + " of " +
                         std::to_string(length) + " frames (truncated?)");
   }
-  AnnotationTrack track(length);
+  AnnotationFile result;
+  result.track = AnnotationTrack(length);
   std::size_t next = 2;
   for (int i = 0; i < length; ++i, ++next) {
     const tracking::NumberedLine& line = lines[next];
@@ -257,25 +325,48 @@ AnnotationTrack ParseAnnotation(const std::string& text,
           "expected frame " + std::to_string(i) + ", found \"" + words[0] + "\"");
     }
     words.erase(words.begin());
-    track.Set(i, ParseFrameFields(words, file, line.number));
+    result.track.Set(i, ParseFrameFields(words, file, line.number));
   }
-  if (next < lines.size()) {
+  if (next < lines.size() && !IsFlagLine(lines[next].text)) {
     throw DataError(file.string(),
                     lines[next].number,
                     "more frames than the length " + std::to_string(length));
   }
-  return track;
+  for (; next < lines.size(); ++next) {
+    if (version < 2) {
+      throw DataError(file.string(),
+                      lines[next].number,
+                      "review flags need annotation format version 2 (the file says " +
+                          std::to_string(version) + ")");
+    }
+    if (!IsFlagLine(lines[next].text)) {
+      throw DataError(file.string(), lines[next].number, "expected a \"flag\" line after the flags");
+    }
+    result.flags.push_back(ParseFlagLine(lines[next], length, file));
+  }
+  return result;
 }
 
-AnnotationTrack ReadAnnotation(const std::filesystem::path& file) {
+AnnotationTrack ParseAnnotation(const std::string& text,
+                                const std::filesystem::path& file) {
+  return ParseAnnotationFile(text, file).track;
+}
+
+AnnotationFile ReadAnnotationFile(const std::filesystem::path& file) {
   const std::vector<std::string> lines = tracking::ReadLines(file);
   std::string text;
   for (const std::string& line : lines) text += line + "\n";
-  return ParseAnnotation(text, file);
+  return ParseAnnotationFile(text, file);
 }
 
-void WriteAnnotation(const std::filesystem::path& file, const AnnotationTrack& track) {
-  tracking::WriteFileAtomically(file, FormatAnnotation(track));
+AnnotationTrack ReadAnnotation(const std::filesystem::path& file) {
+  return ReadAnnotationFile(file).track;
+}
+
+void WriteAnnotation(const std::filesystem::path& file,
+                     const AnnotationTrack& track,
+                     const std::vector<ReviewFlag>& flags) {
+  tracking::WriteFileAtomically(file, FormatAnnotation(track, flags));
   SyncFolder(file.parent_path());
 }
 

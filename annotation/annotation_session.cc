@@ -53,6 +53,8 @@ AnnotationSession AnnotationSession::Open(const std::filesystem::path& file,
             " frames but the sequence has " + std::to_string(length));
   }
   AnnotationSession session(recovered.track);
+  // The flags are in the saved file only (the journal holds frames).
+  if (tracking::IsFile(file)) session.flags_ = ReadAnnotationFile(file).flags;
   session.file_ = file;
   session.journal_ = std::make_unique<Journal>(file, session.Length());
   if (recovered.entries_replayed > 0) session.saved_at_.reset();
@@ -248,13 +250,36 @@ std::string AnnotationSession::RedoLabel() const {
 void AnnotationSession::Save() {
   if (file_.empty())
     throw std::logic_error("AnnotationSession::Save: the session has no file");
-  WriteAnnotation(file_, track_);
+  WriteAnnotation(file_, track_, flags_);
   if (journal_) journal_->Discard();
   saved_at_ = done_;
+  flags_dirty_ = false;
+}
+
+bool AnnotationSession::SetReviewFlags(std::vector<ReviewFlag> flags) {
+  for (const ReviewFlag& flag : flags) {
+    if (flag.frame < 0 || flag.frame >= Length()) {
+      throw std::invalid_argument("SetReviewFlags: a flag on frame " +
+                                  std::to_string(flag.frame) + " outside the track");
+    }
+  }
+  if (flags == flags_) return false;
+  flags_ = std::move(flags);
+  flags_dirty_ = true;
+  return true;
+}
+
+bool AnnotationSession::SetFlagStatus(std::size_t index, FlagStatus status) {
+  ReviewFlag& flag = flags_.at(index);
+  if (flag.status == status) return false;
+  flag.status = status;
+  flags_dirty_ = true;
+  return true;
 }
 
 void AnnotationSession::SaveAs(const std::filesystem::path& file) {
-  WriteAnnotation(file, track_);
+  WriteAnnotation(file, track_, flags_);
+  flags_dirty_ = false;
   if (journal_) journal_->Discard();
   // A journal left beside `file` by another session describes another file.
   std::error_code ec;

@@ -10,6 +10,7 @@
 
 #include "annotation/annotation_track.h"
 #include "annotation/journal.h"
+#include "annotation/review.h"
 #include "tracking/ptb_format.h"
 
 namespace rgbd::annotation {
@@ -120,8 +121,9 @@ class AnnotationSession {
   // --- Saving. ---
 
   // Whether the track differs from what was last saved (undoing back to the
-  // saved state makes the session clean again).
-  bool IsDirty() const { return !saved_at_ || *saved_at_ != done_; }
+  // saved state makes the session clean again), or the review flags changed
+  // since.
+  bool IsDirty() const { return !saved_at_ || *saved_at_ != done_ || flags_dirty_; }
   // Writes the track atomically to file() and then removes the journal.
   // Throws std::logic_error for a session without a file and
   // tracking::DataError when the file cannot be written (the journal is then
@@ -130,6 +132,21 @@ class AnnotationSession {
   // Saves to `file` and makes it the session's file (the old journal is
   // removed; a new one is kept beside `file`).
   void SaveAs(const std::filesystem::path& file);
+
+  // --- Review flags (review.h), saved with the track. ---
+  //
+  // They are not frame edits: no undo step, no journal entry (the journal
+  // replays frame states only). A change makes the session dirty, and the
+  // GUI saves at once after a reviewer's decision, so none is lost.
+
+  const std::vector<ReviewFlag>& reviewFlags() const { return flags_; }
+  // Replaces the flags (a new run of the checks). Throws
+  // std::invalid_argument for a flag on a frame outside the track. Returns
+  // false when they already were `flags`.
+  bool SetReviewFlags(std::vector<ReviewFlag> flags);
+  // Sets the status of flag `index`; false when it already had it.
+  // std::out_of_range for a bad index.
+  bool SetFlagStatus(std::size_t index, FlagStatus status);
 
   // --- Listeners. ---
 
@@ -179,6 +196,8 @@ class AnnotationSession {
   std::size_t done_ = 0;  // history_[0, done_) is applied
   // done_ when last saved; none when that state can no longer be reached.
   std::optional<std::size_t> saved_at_ = 0;
+  std::vector<ReviewFlag> flags_;
+  bool flags_dirty_ = false;
   std::vector<std::pair<int, ChangeListener>> listeners_;
   int next_listener_id_ = 1;
 };

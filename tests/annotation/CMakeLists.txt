@@ -5,3 +5,4 @@ rgbd_test(NAME annotation_journal_test SOURCES journal_test.cc LIBS rgbd_annotat
 rgbd_test(NAME annotation_export_test SOURCES export_test.cc LIBS rgbd_annotation)
 rgbd_test(NAME annotation_effort_test SOURCES effort_test.cc LIBS rgbd_annotation)
 rgbd_test(NAME annotation_timeline_test SOURCES timeline_test.cc LIBS rgbd_annotation)
+rgbd_test(NAME annotation_review_test SOURCES review_test.cc LIBS rgbd_annotation)

@@ -71,7 +71,7 @@ TEST(AnnotationIoTest, TextFormatIsTheDocumentedOne) {
              0.82});
   EXPECT_EQ(
       FormatAnnotation(track),
-      "rgbdann 1\n"
+      "rgbdann 2\n"
       "length 2\n"
       "0 visibility=visible provenance=manual keyframe=1 box=10,20,30,40 "
       "confidence=none\n"
@@ -135,9 +135,10 @@ TEST(AnnotationIoTest, BadFrameLinesNameTheFileAndLine) {
 
 TEST(AnnotationIoTest, NewerVersionsAndOtherFilesAreRefusedOnLineOne) {
   test::TempDir dir;
-  const DataError newer = ReadError(dir, "rgbdann 2\nlength 0\n");
+  const DataError newer = ReadError(dir, "rgbdann 3\nlength 0\n");
   EXPECT_EQ(newer.line(), 1);
-  EXPECT_NE(newer.message().find("version 2"), std::string::npos);
+  EXPECT_NE(newer.message().find("version 3"), std::string::npos);
+  EXPECT_NE(newer.message().find("reads up to 2"), std::string::npos);
   const DataError other = ReadError(dir, "178,162,121,156,1\n");
   EXPECT_EQ(other.line(), 1);
   const DataError extra =
@@ -147,6 +148,74 @@ TEST(AnnotationIoTest, NewerVersionsAndOtherFilesAreRefusedOnLineOne) {
   EXPECT_EQ(huge.line(), 2);  // refused before allocating
   const DataError short_file = ReadError(dir, "rgbdann 1\nlength 5000000\n");
   EXPECT_NE(short_file.message().find("after 0 of 5000000"), std::string::npos);
+}
+
+TEST(AnnotationIoTest, ReviewFlagsRoundTripWithTheirStatusAndMessage) {
+  test::TempDir dir;
+  const std::vector<ReviewFlag> flags = {
+      {4, FlagKind::kSizeSpike, "width 2.00x the neighbours' median (40 vs 20)",
+       FlagStatus::kDismissed},
+      {0, FlagKind::kInconsistent, "tagged fully occluded but annotated with a box",
+       FlagStatus::kOpen},
+      {1, FlagKind::kMissingDepth, "12% of the box has depth\nsecond line", FlagStatus::kResolved}};
+  WriteAnnotation(dir / "seq.rgbdann", MixedTrack(), flags);
+  const AnnotationFile read = ReadAnnotationFile(dir / "seq.rgbdann");
+  EXPECT_EQ(read.track, MixedTrack());
+  ASSERT_EQ(read.flags.size(), 3u);
+  EXPECT_EQ(read.flags[0], flags[0]);
+  EXPECT_EQ(read.flags[1], flags[1]);
+  // A message stays on its line.
+  EXPECT_EQ(read.flags[2].message, "12% of the box has depth second line");
+  EXPECT_EQ(read.flags[2].status, FlagStatus::kResolved);
+  const std::string text = FormatAnnotation(MixedTrack(), {flags[0]});
+  EXPECT_NE(text.find("\nflag frame=4 kind=size_spike status=dismissed message=width 2.00x"),
+            std::string::npos)
+      << text;
+  EXPECT_THROW(FormatAnnotation(AnnotationTrack(2), {flags[0]}), std::invalid_argument);
+}
+
+TEST(AnnotationIoTest, VersionOneFilesStillReadWithoutFlags) {
+  const AnnotationFile read = ParseAnnotationFile(
+      std::string("rgbdann 1\nlength 1\n") + kGoodFrame, "old.rgbdann");
+  EXPECT_EQ(read.track.Length(), 1);
+  EXPECT_TRUE(read.flags.empty());
+}
+
+TEST(AnnotationIoTest, BadFlagLinesNameTheFileAndLine) {
+  test::TempDir dir;
+  const std::string header = std::string("rgbdann 2\nlength 1\n") + kGoodFrame;
+  struct Case {
+    std::string line;
+    std::string words;
+  };
+  const Case cases[] = {
+      {"flag frame=0 kind=size_spike status=open", "missing key \"message\""},
+      {"flag frame=0 kind=blurry status=open message=x", "unknown kind \"blurry\""},
+      {"flag frame=0 kind=size_spike status=maybe message=x", "unknown status \"maybe\""},
+      {"flag frame=3 kind=size_spike status=open message=x", "frame 3 is not a frame"},
+      {"flag frame=0.5 kind=size_spike status=open message=x", "not a frame"},
+      {"flag kind=size_spike status=open message=x", "missing key \"frame\""},
+      {"flag frame=0 kind=size_spike status=open colour=red message=x", "unknown key"},
+      {"flag frame=0 kind=size_spike status=open status=open message=x", "given twice"},
+  };
+  for (const Case& c : cases) {
+    const DataError error = ReadError(dir, header + c.line + "\n");
+    EXPECT_EQ(error.line(), 4) << c.line;
+    EXPECT_EQ(error.file(), (dir / "bad.rgbdann").string());
+    EXPECT_NE(std::string(error.what()).find(c.words), std::string::npos)
+        << c.line << " -> " << error.what();
+  }
+  // Flags in a version 1 file: that file was not written by this format.
+  const DataError old = ReadError(
+      dir, std::string("rgbdann 1\nlength 1\n") + kGoodFrame +
+               "flag frame=0 kind=size_spike status=open message=x\n");
+  EXPECT_EQ(old.line(), 4);
+  EXPECT_NE(old.message().find("version 2"), std::string::npos) << old.what();
+  // A frame line after the flags is not a flag.
+  const DataError late = ReadError(
+      dir, header + "flag frame=0 kind=size_spike status=open message=x\n" + kGoodFrame);
+  EXPECT_EQ(late.line(), 5);
+  EXPECT_NE(late.message().find("expected a \"flag\" line"), std::string::npos) << late.what();
 }
 
 TEST(AnnotationIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporaryFile) {

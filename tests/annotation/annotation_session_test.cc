@@ -294,6 +294,36 @@ TEST(AnnotationSessionTest, DirtyFlagFollowsTheSavedState) {
   EXPECT_EQ(ReadAnnotation(dir / "seq.rgbdann"), session.track());
 }
 
+TEST(AnnotationSessionTest, ReviewFlagsAreSavedWithTheTrackButAreNotUndoSteps) {
+  test::TempDir dir;
+  const auto file = dir / "seq.rgbdann";
+  {
+    AnnotationSession session = AnnotationSession::Open(file, 4);
+    session.SetFrame(0, Manual(Box{0, 0, 5, 5}));
+    session.Save();
+    EXPECT_TRUE(session.SetReviewFlags(
+        {{2, FlagKind::kSizeSpike, "width 2.00x", FlagStatus::kOpen},
+         {3, FlagKind::kOverlapJump, "IoU 0.10", FlagStatus::kOpen}}));
+    EXPECT_TRUE(session.IsDirty());
+    EXPECT_FALSE(session.SetReviewFlags(session.reviewFlags()));  // the same
+    EXPECT_THROW(session.SetReviewFlags({{4, FlagKind::kSizeSpike, "", FlagStatus::kOpen}}),
+                 std::invalid_argument);
+    session.Save();
+    EXPECT_FALSE(session.IsDirty());
+    EXPECT_TRUE(session.SetFlagStatus(1, FlagStatus::kDismissed));
+    EXPECT_FALSE(session.SetFlagStatus(1, FlagStatus::kDismissed));
+    EXPECT_THROW(session.SetFlagStatus(2, FlagStatus::kOpen), std::out_of_range);
+    EXPECT_TRUE(session.IsDirty());
+    EXPECT_EQ(session.UndoLabel(), "Set frame 0");  // no undo step of its own
+    session.Save();
+  }
+  const AnnotationSession reopened = AnnotationSession::Open(file, 4);
+  ASSERT_EQ(reopened.reviewFlags().size(), 2u);
+  EXPECT_EQ(reopened.reviewFlags()[0].status, FlagStatus::kOpen);
+  EXPECT_EQ(reopened.reviewFlags()[1].status, FlagStatus::kDismissed);
+  EXPECT_FALSE(reopened.IsDirty());
+}
+
 TEST(AnnotationSessionTest, NavigationFindsUnreviewedFramesAndKeyframes) {
   AnnotationSession session(AnnotationTrack(8));
   std::vector<FrameAnnotation> frames(8, Manual(Box{0, 0, 5, 5}));
