@@ -17,6 +17,7 @@ add_library(rgbd_ui
   main_window.cc
   report_charts.cc
   results_model.cc
+  review_panel.cc
   sequence_controller.cc
   resources.cc
   shortcuts_dialog.cc

@@ -35,6 +35,7 @@
 #include "ui/key_map.h"
 #include "ui/key_map_dialog.h"
 #include "ui/log_panel.h"
+#include "ui/review_panel.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
 #include "ui/timeline_controller.h"
@@ -59,7 +60,8 @@ MainWindow::MainWindow(QWidget* parent)
       inspector_(new FailureInspector(controller_, view_, jobs_, this)),
       keys_(new KeyMap(this)),
       timeline_(new TimelineStrip(this)),
-      timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)) {
+      timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)),
+      review_(new ReviewPanel(controller_, annotation_, timeline_controller_, jobs_, this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -121,6 +123,10 @@ MainWindow::MainWindow(QWidget* parent)
   connect(inspector_, &FailureInspector::jobStarted, this, &MainWindow::ShowJobProgress);
   connect(inspector_, &FailureInspector::failed, this, &MainWindow::ShowError);
   connect(inspector_, &FailureInspector::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+  connect(review_, &ReviewPanel::jobStarted, this, &MainWindow::ShowJobProgress);
+  connect(review_, &ReviewPanel::failed, this, &MainWindow::ShowError);
+  connect(review_, &ReviewPanel::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 10000); });
   connect(annotation_, &AnnotationController::failed, this,
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
@@ -249,6 +255,7 @@ void MainWindow::BuildActions() {
 
   QMenu* tracker = menuBar()->addMenu(tr("&Tracker"));
   inspector_->BuildActions(view, navigate, tracker);
+  review_->BuildActions(annotate, view);
 
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QAction* key_settings =

@@ -14,6 +14,7 @@ class FrameView;
 class JobRunner;
 class KeyMap;
 class LogPanel;
+class ReviewPanel;
 class SequenceController;
 class TimelineController;
 class TimelineStrip;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   KeyMap* keyMap() const { return keys_; }
   TimelineStrip* timeline() const { return timeline_; }
   TimelineController* timelineController() const { return timeline_controller_; }
+  ReviewPanel* review() const { return review_; }
   QStringList recentSequences() const;
 
  protected:
@@ -95,6 +97,7 @@ class MainWindow : public QMainWindow {
   KeyMap* keys_;
   TimelineStrip* timeline_;
   TimelineController* timeline_controller_;
+  ReviewPanel* review_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;

@@ -17,3 +17,4 @@ rgbd_test(NAME ui_results_overlay_test SOURCES results_overlay_test.cc LIBS ${UI
 rgbd_test(NAME ui_timeline_strip_test SOURCES timeline_strip_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_timeline_controller_test SOURCES timeline_controller_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_key_map_test SOURCES key_map_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
+rgbd_test(NAME ui_review_panel_test SOURCES review_panel_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
