@@ -74,7 +74,7 @@ std::string SizeSpike(const tracking::Box& box,
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
       worst = std::string(m.name) +
-              Format(" %.2fx the neighbours' median (%.4g vs %.4g)",
+              Format(" %.2fx the neighbours' median (%.3g vs %.3g)",
                      m.value / m.median, m.value, m.median);
     }
   }
@@ -238,7 +238,7 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
       const double iou = tracking::Iou(*track.At(i - 1).box, box);
       if (iou < options.min_neighbour_iou) {
         flag(i, FlagKind::kOverlapJump,
-             Format("IoU %.2f with frame %.0f (below %.2f)", iou, i, options.min_neighbour_iou));
+             Format("IoU %.3f with the previous frame", iou));
       }
     }
 
@@ -253,8 +253,7 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
 
     if (valid[i] && *valid[i] < options.min_valid_depth) {
       flag(i, FlagKind::kMissingDepth,
-           Format("%.0f%% of the box has depth (below %.0f%%)", 100.0 * *valid[i],
-                  100.0 * options.min_valid_depth));
+           Format("only %.0f%% of the box has depth", 100.0 * *valid[i]));
     }
 
     if (modes[i].IsValid()) {
@@ -268,7 +267,7 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
         if (diff > options.depth_sigmas * modes[i].sigma_mm &&
             diff > options.depth_relative * median) {
           flag(i, FlagKind::kDepthDisagreement,
-               Format("depth %.0f mm vs the neighbours' %.0f mm (sigma %.0f mm)",
+               Format("depth %.0f mm, the neighbours' %.0f mm (sigma %.0f)",
                       modes[i].mean_mm, median, modes[i].sigma_mm));
         }
       }

@@ -18,6 +18,7 @@
 #include "ui/frame_view.h"
 #include "ui/main_window.h"
 #include "ui/resources.h"
+#include "ui/review_panel.h"
 #include "ui/sequence_controller.h"
 #endif
 
@@ -33,6 +34,7 @@ struct AnnotateOptions {
   std::string view = "color";
   std::vector<std::string> results;  // PTB results files to inspect over the sequence
   bool compare = false;              // two trackers side by side
+  bool review = false;               // run the ground-truth checks once it opens
 };
 
 std::filesystem::path DefaultDemoDir() {
@@ -93,6 +95,7 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
       window.inspector()->LoadFiles(files);
     }
     if (options.compare) window.inspector()->SetCompare(true);
+    if (options.review) window.review()->RunChecks();
     // Loading the results may have moved the frame; show the one asked for.
     window.controller()->SetIndex(options.frame - 1);
   };
@@ -153,6 +156,8 @@ void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** ar
       ->check(CLI::ExistingFile);
   sub->add_flag("--compare", options->compare,
                 "Show the first two loaded trackers side by side");
+  sub->add_flag("--review", options->review,
+                "Run the ground-truth checks (Annotate > Review Ground Truth) once it opens");
   sub->add_option("--screenshot", options->screenshot,
                   "Save a PNG of the window once the sequence shows, then quit");
   sub->callback([&action, options, &argc, argv] {

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -86,7 +87,7 @@ ReviewPanel::ReviewPanel(SequenceController* sequence, AnnotationController* ann
     Refresh();
     // A review left unfinished: show where it stands.
     const annotation::AnnotationSession* session = annotation_->session();
-    if (session && annotation::CountOpen(session->reviewFlags()) > 0) dock_->show();
+    if (session && annotation::CountOpen(session->reviewFlags()) > 0) ShowDock();
   });
   // After the timeline, which clears its flags when a sequence opens.
   connect(sequence_, &SequenceController::opened, this, &ReviewPanel::Refresh);
@@ -155,6 +156,7 @@ void ReviewPanel::BuildDock(QMainWindow* window) {
           [this](int i) { SetShowAll(i == 1); });
   connect(list_, &QTreeWidget::itemActivated, this, &ReviewPanel::JumpToItem);
   connect(list_, &QTreeWidget::itemSelectionChanged, this, &ReviewPanel::UpdateButtons);
+  connect(list_, &QTreeWidget::currentItemChanged, this, &ReviewPanel::UpdateSummary);
   connect(resolve_, &QPushButton::clicked, this,
           [this] { SetSelectedStatus(FlagStatus::kResolved); });
   connect(dismiss_, &QPushButton::clicked, this,
@@ -218,23 +220,45 @@ void ReviewPanel::Refresh() {
         any = true;
       }
     }
-    if (!any && row >= 0 && list_->topLevelItemCount() > 0) {
-      list_->setCurrentItem(list_->topLevelItem(std::min(row, list_->topLevelItemCount() - 1)));
+    if (!any && list_->topLevelItemCount() > 0) {
+      list_->setCurrentItem(
+          list_->topLevelItem(std::clamp(row, 0, list_->topLevelItemCount() - 1)));
     }
   }
   const int open = annotation::CountOpen(flags);
   timeline_->SetFlagged(annotation::OpenFlagFrames(flags));
   status_label_->setText(flags.empty() ? QString()
                                        : tr("Review: %n open flag(s)", "", open));
-  summary_->setText(!session ? tr("No annotation open.")
-                    : flags.empty()
-                        ? tr("No flags. Run checks to look for likely mistakes.")
-                        : tr("%1 of %2 flag(s) open; J / Shift+J go to the next / previous "
-                             "open one.")
-                              .arg(open)
-                              .arg(flags.size()));
+  UpdateSummary();
   UpdateButtons();
   emit flagsChanged();
+}
+
+void ReviewPanel::UpdateSummary() {
+  const annotation::AnnotationSession* session = annotation_->session();
+  if (!session) {
+    summary_->setText(tr("No annotation open."));
+    return;
+  }
+  const std::vector<ReviewFlag>& flags = session->reviewFlags();
+  if (flags.empty()) {
+    summary_->setText(tr("No flags. Run checks to look for likely mistakes."));
+    return;
+  }
+  QString text = tr("<b>%1</b> of %2 flag(s) open · J / Shift+J: next / previous")
+                     .arg(annotation::CountOpen(flags))
+                     .arg(flags.size());
+  if (const QTreeWidgetItem* item = list_->currentItem()) {
+    const int index = item->data(kFrameColumn, Qt::UserRole).toInt();
+    if (index >= 0 && index < static_cast<int>(flags.size())) {
+      const ReviewFlag& f = flags[index];
+      text += tr("<br>Frame %1, %2: %3")
+                  .arg(f.frame + 1)
+                  .arg(annotation::ToString(f.kind),
+                       QString::fromStdString(f.message).toHtmlEscaped());
+    }
+  }
+  summary_->setText(text);
 }
 
 void ReviewPanel::UpdateButtons() {
@@ -255,6 +279,13 @@ void ReviewPanel::JumpToItem(QTreeWidgetItem* item) {
                    .arg(flag.frame + 1)
                    .arg(annotation::ToString(flag.kind),
                         QString::fromStdString(flag.message)));
+}
+
+void ReviewPanel::ShowDock() {
+  if (dock_->isVisible()) return;
+  dock_->show();
+  // Room for a dozen flags under the depth panel.
+  window_->resizeDocks({dock_}, {360}, Qt::Vertical);
 }
 
 bool ReviewPanel::Persist() {
@@ -339,8 +370,7 @@ bool ReviewPanel::RunChecks() {
         }
         if (!now || now->file() != file) return;  // another sequence opened meanwhile
         now->SetReviewFlags(annotation::MergeReview(std::move(**result), now->reviewFlags()));
-        dock_->show();
-        dock_->raise();
+        ShowDock();
         Persist();
         const auto& flags = now->reviewFlags();
         QString text = tr("Review: %n flag(s), ", "", static_cast<int>(flags.size())) +

@@ -73,6 +73,9 @@ class ReviewPanel : public QObject {
   // from the session's flags.
   void Refresh();
   void UpdateButtons();
+  // The counts, and the whole message of the current flag.
+  void UpdateSummary();
+  void ShowDock();
   void JumpToItem(QTreeWidgetItem* item);
   // Saves the flags with the annotation; false (the controller says why)
   // when it cannot.

@@ -80,8 +80,7 @@ TEST(ReviewTest, AnOverlapJumpIsFlaggedWhereTheBoxJumps) {
   const auto flags = Review(track);
   EXPECT_EQ(FramesOf(flags, FlagKind::kOverlapJump), std::vector<int>{10}) << Describe(flags);
   EXPECT_EQ(flags.size(), 1u) << Describe(flags);
-  // Frames are numbered from 1 for the user: frame 10 is index 9.
-  EXPECT_EQ(flags[0].message, "IoU 0.00 with frame 10 (below 0.50)");
+  EXPECT_EQ(flags[0].message, "IoU 0.000 with the previous frame");
   EXPECT_EQ(flags[0].status, FlagStatus::kOpen);
 }
 
@@ -113,7 +112,7 @@ TEST(ReviewTest, ABoxOverMostlyMissingDepthIsFlagged) {
   const auto flags = Review(SmoothTrack(), depth);
   EXPECT_EQ(FramesOf(flags, FlagKind::kMissingDepth), std::vector<int>{12}) << Describe(flags);
   EXPECT_EQ(flags.size(), 1u) << Describe(flags);
-  EXPECT_EQ(flags[0].message, "20% of the box has depth (below 30%)");
+  EXPECT_EQ(flags[0].message, "only 20% of the box has depth");
   // 40 % with depth passes.
   const DepthSource some = [](int frame) { return Depth(2000, frame == 12 ? 116 : 0); };
   EXPECT_TRUE(Review(SmoothTrack(), some).empty());
@@ -126,7 +125,7 @@ TEST(ReviewTest, ADepthModeFarFromTheNeighboursIsFlagged) {
   EXPECT_EQ(FramesOf(flags, FlagKind::kDepthDisagreement), std::vector<int>{15})
       << Describe(flags);
   EXPECT_EQ(flags.size(), 1u) << Describe(flags);
-  EXPECT_EQ(flags[0].message.rfind("depth 3000 mm vs the neighbours' 2000 mm", 0), 0u)
+  EXPECT_EQ(flags[0].message.rfind("depth 3000 mm, the neighbours' 2000 mm (sigma ", 0), 0u)
       << flags[0].message;
   // A target walking away 20 mm a frame is not flagged.
   const DepthSource walking = [](int frame) { return Depth(2000 + 20 * frame); };
