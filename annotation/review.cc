@@ -92,11 +92,9 @@ std::optional<double> ValidDepthFraction(const cv::Mat& depth, const tracking::B
   return static_cast<double>(cv::countNonZero(roi)) / roi.total();
 }
 
+// The track itself cannot say "visible" without a box (AnnotationTrack::Set
+// refuses it), so the visibility is compared with the sequence's tags.
 std::string Inconsistency(const FrameAnnotation& frame, std::optional<Visibility> tagged) {
-  if (!frame.IsConsistent()) {
-    return std::string("a ") + ToString(frame.visibility) +
-           (frame.box ? " frame with a box" : " frame without a box");
-  }
   if (!tagged) return {};
   if (HasBox(*tagged) && !frame.box) {
     return std::string("tagged ") + ToString(*tagged) + " but annotated " +

@@ -24,7 +24,7 @@ enum class FlagKind {
   kSizeSpike,          // width, height or aspect far from the neighbours'
   kMissingDepth,       // most pixels of the box have no depth
   kDepthDisagreement,  // the box's depth mode is far from the neighbours'
-  kInconsistent,       // the visibility and the box (or the sequence's tags) disagree
+  kInconsistent,       // the sequence's tags say visible and there is no box, or the reverse
 };
 inline constexpr int kFlagKindCount = 5;
 
