@@ -25,6 +25,7 @@
 #include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
+#include "ui/key_map.h"
 #include "ui/main_window.h"
 #include "ui/sequence_controller.h"
 #include "ui/timeline_controller.h"
@@ -102,7 +103,18 @@ class ReviewPanelTest : public ::testing::Test {
 TEST_F(ReviewPanelTest, ChecksListThePlantedMistakesAtTheirFramesAndJJumpsToThem) {
   EXPECT_FALSE(window.review()->dock()->isVisible());
   EXPECT_TRUE(window.timeline()->flagged().empty());
-  RunChecks();
+  // The menu action is in the key registry (remappable), and starts a job
+  // the window shows progress for.
+  const KeyMap::Entry* entry = window.keyMap()->Find("reviewGroundTruthAction");
+  ASSERT_NE(entry, nullptr);
+  EXPECT_EQ(KeyMap::ToText(entry->defaults), "Ctrl+Shift+R");
+  QSignalSpy started(window.review(), &ReviewPanel::jobStarted);
+  QSignalSpy finished(window.jobs(), &JobRunner::finished);
+  QTest::keyClick(window.frameView(), Qt::Key_R, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_EQ(started.count(), 1);
+  EXPECT_TRUE(started.at(0).at(0).toString().contains("planted"));
+  ASSERT_TRUE(finished.count() == 1 || finished.wait(20000));
+  QTest::qWait(10);
   EXPECT_TRUE(window.review()->dock()->isVisible());
   // Frames shown from 1: index 3 is "4", index 5 is "6".
   EXPECT_EQ(Rows(), (std::vector<std::string>{"4 inconsistent open", "6 size spike open"}));
