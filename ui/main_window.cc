@@ -21,6 +21,7 @@
 #include <QVBoxLayout>
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include "annotation/annotation_io.h"
 #include "annotation/export.h"
@@ -505,17 +506,34 @@ void MainWindow::ShowJobProgress(const QString& text) {
   dialog->setWindowModality(Qt::WindowModal);
   dialog->setMinimumDuration(0);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(jobs_, &JobRunner::progressChanged, dialog,
-          [dialog](double f) { dialog->setValue(static_cast<int>(f * 1000)); });
-  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
-  // Closed on the first finished() after it opened: the one of its job.
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(jobs_, &JobRunner::finished, dialog, [this, dialog, connection] {
-    disconnect(*connection);
+  // setValue() on a modal dialog runs the event loop, where the job's
+  // finished() may arrive: closing (and deleting) the dialog there crashed
+  // in setValue. So the dialog closes only outside setValue.
+  struct State {
+    int in_set_value = 0;
+    bool done = false;
+  };
+  auto state = std::make_shared<State>();
+  const auto close = [this, dialog] {
     dialog->reset();  // stops its timer: it must not show itself again
     dialog->close();
     // The keys go back to the window (not every platform does this itself).
     if (isVisible()) activateWindow();
+  };
+  connect(jobs_, &JobRunner::progressChanged, dialog, [dialog, state, close](double f) {
+    if (state->done) return;
+    ++state->in_set_value;
+    dialog->setValue(static_cast<int>(f * 1000));
+    --state->in_set_value;
+    if (state->done && state->in_set_value == 0) close();
+  });
+  connect(dialog, &QProgressDialog::canceled, jobs_, &JobRunner::Cancel);
+  // Closed on the first finished() after it opened: the one of its job.
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(jobs_, &JobRunner::finished, dialog, [state, close, connection] {
+    disconnect(*connection);
+    state->done = true;
+    if (state->in_set_value == 0) close();
   });
 }
 
