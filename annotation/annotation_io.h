@@ -27,8 +27,8 @@ namespace rgbd::annotation {
 // one line per frame, in order, every frame listed (a short file is a
 // truncated file, not a short sequence). Frame fields are key=value words in
 // any order; blank lines and lines starting with '#' are ignored. Numbers
-// are written so that they read back exactly. New per-frame data (review
-// flags, say) is added as new keys with a new version number; a reader
+// are written so that they read back exactly. New data is added with a new
+// version number (as new keys, or new lines as version 2's flags); a reader
 // refuses versions newer than its own and keys it does not know, so that a
 // save never drops data it did not understand.
 //
