@@ -21,6 +21,7 @@
 #include "ui/main_window.h"
 #include "ui/point_cloud_view.h"
 #include "ui/resources.h"
+#include "ui/review_panel.h"
 #include "ui/sequence_controller.h"
 #endif
 
@@ -38,6 +39,7 @@ struct AnnotateOptions {
   bool compare = false;              // two trackers side by side
   bool show_3d = false;     // open the 3D dock
   std::vector<double> orbit_3d;  // then orbit its camera: azimuth, elevation (degrees)
+  bool review = false;               // run the ground-truth checks once it opens
 };
 
 std::filesystem::path DefaultDemoDir() {
@@ -99,6 +101,7 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
       window.inspector()->LoadFiles(files);
     }
     if (options.compare) window.inspector()->SetCompare(true);
+    if (options.review) window.review()->RunChecks();
     // Loading the results may have moved the frame; show the one asked for.
     window.controller()->SetIndex(options.frame - 1);
     if (options.show_3d) {
@@ -171,6 +174,8 @@ void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** ar
                   "With --show-3d: orbit the 3D camera by AZIMUTH ELEVATION degrees "
                   "(scripted screenshots)")
       ->expected(2);
+  sub->add_flag("--review", options->review,
+                "Run the ground-truth checks (Annotate > Review Ground Truth) once it opens");
   sub->add_option("--screenshot", options->screenshot,
                   "Save a PNG of the window once the sequence shows, then quit");
   sub->callback([&action, options, &argc, argv] {

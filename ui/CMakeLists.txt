@@ -18,6 +18,7 @@ add_library(rgbd_ui
   point_cloud_view.cc
   report_charts.cc
   results_model.cc
+  review_panel.cc
   sequence_controller.cc
   resources.cc
   shortcuts_dialog.cc

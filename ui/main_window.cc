@@ -21,6 +21,7 @@
 #include <QVBoxLayout>
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include "annotation/annotation_io.h"
 #include "annotation/export.h"
@@ -36,6 +37,7 @@
 #include "ui/key_map_dialog.h"
 #include "ui/log_panel.h"
 #include "ui/point_cloud_view.h"
+#include "ui/review_panel.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
 #include "ui/timeline_controller.h"
@@ -61,7 +63,8 @@ MainWindow::MainWindow(QWidget* parent)
       keys_(new KeyMap(this)),
       timeline_(new TimelineStrip(this)),
       timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)),
-      point_cloud_(new PointCloudView(this)) {
+      point_cloud_(new PointCloudView(this)),
+      review_(new ReviewPanel(controller_, annotation_, timeline_controller_, jobs_, this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -145,6 +148,10 @@ MainWindow::MainWindow(QWidget* parent)
   connect(inspector_, &FailureInspector::jobStarted, this, &MainWindow::ShowJobProgress);
   connect(inspector_, &FailureInspector::failed, this, &MainWindow::ShowError);
   connect(inspector_, &FailureInspector::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+  connect(review_, &ReviewPanel::jobStarted, this, &MainWindow::ShowJobProgress);
+  connect(review_, &ReviewPanel::failed, this, &MainWindow::ShowError);
+  connect(review_, &ReviewPanel::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 10000); });
   connect(annotation_, &AnnotationController::failed, this,
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
@@ -273,6 +280,7 @@ void MainWindow::BuildActions() {
 
   QMenu* tracker = menuBar()->addMenu(tr("&Tracker"));
   inspector_->BuildActions(view, navigate, tracker);
+  review_->BuildActions(annotate, view);
 
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QAction* key_settings =

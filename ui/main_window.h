@@ -15,6 +15,7 @@ class JobRunner;
 class KeyMap;
 class LogPanel;
 class PointCloudView;
+class ReviewPanel;
 class SequenceController;
 class TimelineController;
 class TimelineStrip;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   KeyMap* keyMap() const { return keys_; }
   TimelineStrip* timeline() const { return timeline_; }
   TimelineController* timelineController() const { return timeline_controller_; }
+  ReviewPanel* review() const { return review_; }
   QStringList recentSequences() const;
 
  protected:
@@ -98,6 +100,7 @@ class MainWindow : public QMainWindow {
   TimelineStrip* timeline_;
   TimelineController* timeline_controller_;
   PointCloudView* point_cloud_;
+  ReviewPanel* review_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;
