@@ -437,6 +437,13 @@ int FailureInspector::LoadFiles(const QStringList& files) {
 void FailureInspector::ShowDock() {
   if (dock_->isVisible()) return;
   dock_->show();
+  // A tab beside the log (the frame keeps its height), in front.
+  auto* log = window_->findChild<QDockWidget*>("logDock");
+  if (log && log->isVisible() && !log->isFloating() &&
+      window_->dockWidgetArea(log) == window_->dockWidgetArea(dock_)) {
+    window_->tabifyDockWidget(log, dock_);
+    dock_->raise();
+  }
   // Room for the controls and two trackers' rows; more scroll.
   window_->resizeDocks({dock_}, {plot_->minimumSizeHint().height() + 40}, Qt::Vertical);
 }
