@@ -27,6 +27,7 @@ add_library(rgbd_tracking
   # Trackers.
   tracker.cc
   opencv_trackers.cc
+  ct_tracker.cc
   track_job.cc
   hog_features.cc
   svm_detector.cc

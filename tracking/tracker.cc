@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "tracking/baseline_tracker.h"
+#include "tracking/ct_tracker.h"
 #include "tracking/opencv_trackers.h"
 #include "tracking/text_io.h"
 
@@ -34,6 +35,7 @@ const std::vector<RegistryEntry>& Registry() {
       {"boosting", [](const std::string& n) { return CreateBoostingTracker({}, n); }},
       {"medianflow", [](const std::string& n) { return CreateMedianFlowTracker({}, n); }},
       {"mosse", [](const std::string& n) { return CreateMosseTracker({}, n); }},
+      {"ct", [](const std::string& n) { return CreateCtTracker({}, n); }},
   };
   return kRegistry;
 }

@@ -30,6 +30,7 @@ foreach(name
     baseline_tracker
     tracker
     opencv_trackers
+    ct_tracker
     track_job
     point_cloud
   )
