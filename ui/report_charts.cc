@@ -29,13 +29,23 @@ using QtCharts::QValueAxis;
 
 namespace {
 
-// Distinct, colour-blind-friendly line colours (Okabe & Ito).
+// Distinct line colours: Okabe & Ito's colour-blind-friendly eight, then
+// four more; past twelve the colours repeat with a dashed line.
 QColor TrackerColor(int i) {
-  static const QColor kColors[] = {QColor(0, 114, 178),  QColor(213, 94, 0),
-                                   QColor(0, 158, 115),  QColor(204, 121, 167),
-                                   QColor(230, 159, 0),  QColor(86, 180, 233),
-                                   QColor(0, 0, 0),      QColor(240, 228, 66)};
-  return kColors[i % 8];
+  static const QColor kColors[] = {QColor(0, 114, 178),   QColor(213, 94, 0),
+                                   QColor(0, 158, 115),   QColor(204, 121, 167),
+                                   QColor(230, 159, 0),   QColor(86, 180, 233),
+                                   QColor(0, 0, 0),       QColor(240, 228, 66),
+                                   QColor(117, 112, 179), QColor(166, 86, 40),
+                                   QColor(128, 128, 128), QColor(231, 41, 138)};
+  return kColors[i % 12];
+}
+
+QPen TrackerPen(int i) {
+  QPen pen(TrackerColor(i));
+  pen.setWidthF(2.0);
+  if (i >= 12) pen.setStyle(Qt::DashLine);
+  return pen;
 }
 
 std::unique_ptr<QChart> NewChart(const QString& title) {
@@ -84,13 +94,28 @@ const tracking::SuccessCounts& SubsetCounts(const tracking::TrackerEvaluation& t
 
 std::unique_ptr<QChart> MakeSuccessPlot(const tracking::EvalReport& report, ReportSubset subset) {
   auto chart = NewChart(QString("Success rate, %1 sequences").arg(ToString(subset)));
-  auto* x = NewAxis("overlap threshold r_t", 0.0, 1.0, 11);
+  // Ticks every 0.2 on the x axis: with a legend beside it, 11 labels
+  // would not fit and Qt would elide them all.
+  auto* x = NewAxis("overlap threshold r_t", 0.0, 1.0, 6);
   auto* y = NewAxis("success rate", 0.0, 1.0, 11);
   x->setLabelFormat("%.1f");
   y->setLabelFormat("%.1f");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
-  for (size_t t = 0; t < report.trackers.size(); ++t) {
+  // The legend lists the trackers best first (by AUC); each keeps its
+  // colour (its place in the report) in every subset's plot.
+  std::vector<size_t> order(report.trackers.size());
+  for (size_t t = 0; t < order.size(); ++t) order[t] = t;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return SubsetCounts(report.trackers[a], subset).Auc() >
+           SubsetCounts(report.trackers[b], subset).Auc();
+  });
+  if (order.size() > 10) {
+    QFont font = chart->legend()->font();
+    font.setPointSizeF(font.pointSizeF() * 10.0 / static_cast<double>(order.size()));
+    chart->legend()->setFont(font);
+  }
+  for (const size_t t : order) {
     const tracking::SuccessCounts& counts = SubsetCounts(report.trackers[t], subset);
     if (counts.frames == 0) continue;
     auto* series = new QLineSeries;
@@ -101,9 +126,7 @@ std::unique_ptr<QChart> MakeSuccessPlot(const tracking::EvalReport& report, Repo
     for (int k = 0; k < tracking::kNumSuccessThresholds; ++k) {
       series->append(tracking::SuccessThreshold(k), curve[k]);
     }
-    QPen pen(TrackerColor(static_cast<int>(t)));
-    pen.setWidthF(2.0);
-    series->setPen(pen);
+    series->setPen(TrackerPen(static_cast<int>(t)));
     chart->addSeries(series);
     series->attachAxis(x);
     series->attachAxis(y);
@@ -180,7 +203,7 @@ std::unique_ptr<QChart> MakeCenterErrorChart(const tracking::EvalReport& report,
       }
       if (!series) {
         series = new QLineSeries;
-        QPen pen(TrackerColor(static_cast<int>(t)));
+        QPen pen = TrackerPen(static_cast<int>(t));
         pen.setWidthF(1.5);
         series->setPen(pen);
         series->setName(QString::fromStdString(report.trackers[t].name));

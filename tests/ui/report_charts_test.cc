@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
 #include <QImage>
+#include <QSet>
 #include <QtCharts/QBarSet>
 #include <QtCharts/QChart>
 #include <QtCharts/QLineSeries>
@@ -43,6 +47,40 @@ TEST_F(ReportChartsTest, SuccessPlotHasTheCurveOfEachTracker) {
   const auto* late = report.FindTracker("late");
   ASSERT_NE(late, nullptr);
   EXPECT_DOUBLE_EQ(late->all.Success(), 6.0 / 11.0);
+}
+
+TEST_F(ReportChartsTest, SuccessLegendIsBestFirstAndColoursStayDistinct) {
+  // The report lists "late" first: the legend still starts with "exact"
+  // (higher AUC), which keeps the colour of its place in the report.
+  tracking::EvalReport reversed = report;
+  std::reverse(reversed.trackers.begin(), reversed.trackers.end());
+  auto chart = MakeSuccessPlot(reversed, ReportSubset::kAll);
+  ASSERT_EQ(chart->series().size(), 2);
+  auto* first = qobject_cast<QLineSeries*>(chart->series().at(0));
+  auto* second = qobject_cast<QLineSeries*>(chart->series().at(1));
+  EXPECT_TRUE(first->name().startsWith("exact")) << first->name().toStdString();
+  EXPECT_TRUE(second->name().startsWith("late"));
+  const auto unreversed = MakeSuccessPlot(report, ReportSubset::kAll);
+  EXPECT_EQ(first->pen().color(),
+            qobject_cast<QLineSeries*>(unreversed->series().at(1))->pen().color());
+
+  // Thirteen trackers: twelve distinct colours, the thirteenth dashed.
+  tracking::EvalReport many = report;
+  many.trackers.clear();
+  for (int i = 0; i < 13; ++i) {
+    tracking::TrackerEvaluation t = report.trackers[0];
+    t.name = "t" + std::to_string(i);
+    many.trackers.push_back(t);
+  }
+  auto crowded = MakeSuccessPlot(many, ReportSubset::kAll);
+  ASSERT_EQ(crowded->series().size(), 13);
+  QSet<QRgb> colours;
+  for (int i = 0; i < 13; ++i) {
+    const QPen pen = qobject_cast<QLineSeries*>(crowded->series().at(i))->pen();
+    if (i < 12) colours.insert(pen.color().rgb());
+    EXPECT_EQ(pen.style(), i < 12 ? Qt::SolidLine : Qt::DashLine) << i;
+  }
+  EXPECT_EQ(colours.size(), 12);
 }
 
 TEST_F(ReportChartsTest, OcclusionSubsetsPoolOnlyTheirSequences) {
