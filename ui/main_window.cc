@@ -273,9 +273,11 @@ void MainWindow::BuildActions() {
                 {"Next &Keyframe", "R", &TimelineController::NextKeyframe},
                 {"Previous Keyframe", "E", &TimelineController::PrevKeyframe}};
   for (const auto& j : kJumps) {
-    QAction* action = navigate->addAction(tr(j.text), timeline_controller_,
-                                          [this, jump = j.jump] { (timeline_controller_->*jump)(); });
+    QAction* action = navigate->addAction(tr(j.text));
     action->setShortcut(QKeySequence(j.key));
+    TimelineController* timeline = timeline_controller_;
+    const auto jump = j.jump;
+    connect(action, &QAction::triggered, timeline, [timeline, jump] { (timeline->*jump)(); });
   }
 
   QMenu* tracker = menuBar()->addMenu(tr("&Tracker"));
