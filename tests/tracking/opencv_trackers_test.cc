@@ -15,6 +15,7 @@
 #include <opencv2/tracking/tracking_legacy.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "tests/tracking/square_scene.h"
 #include "tracking/box.h"
 #include "tracking/synth_scene.h"
 #include "tracking/tracker.h"
@@ -22,38 +23,10 @@
 namespace rgbd::tracking {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 240;
-constexpr int kSide = 48;  // the square's side
-
-// Smooth random colour texture (blurred noise): trackers need gradients, and
-// blurring keeps them at a few pixels' scale, like a real surface.
-cv::Mat Texture(int width, int height, uint64_t seed, int low, int high) {
-  cv::Mat noise(height, width, CV_8UC3);
-  cv::RNG rng(seed);
-  rng.fill(noise, cv::RNG::UNIFORM, cv::Scalar::all(low), cv::Scalar::all(high));
-  cv::GaussianBlur(noise, noise, cv::Size(5, 5), 1.5);
-  return noise;
-}
-
-// A background with a square pasted at `box` (integer corner, kSide wide).
-struct Scene {
-  cv::Mat background = Texture(kWidth, kHeight, 7, 60, 120);
-  cv::Mat target = Texture(kSide, kSide, 11, 0, 255);
-
-  RgbdFrame Render(const Box& box, int index) const {
-    RgbdFrame frame;
-    frame.index = index;
-    frame.color = background.clone();
-    const cv::Rect rect(static_cast<int>(box.x), static_cast<int>(box.y), kSide, kSide);
-    const cv::Rect inside = rect & cv::Rect(0, 0, kWidth, kHeight);
-    if (inside.empty()) return frame;  // the square has left the image
-    target(cv::Rect(inside.x - rect.x, inside.y - rect.y, inside.width, inside.height))
-        .copyTo(frame.color(inside));
-    frame.depth = cv::Mat(kHeight, kWidth, CV_16UC1, cv::Scalar(2000));
-    return frame;
-  }
-};
+using Scene = test::SquareScene;
+constexpr int kWidth = Scene::kWidth;
+constexpr int kHeight = Scene::kHeight;
+constexpr int kSide = Scene::kSide;
 
 // The square at frame i: from (60, 70), 3 px right and 1 px down a frame.
 Box TruthAt(int i) { return Box{60.0 + 3.0 * i, 70.0 + 1.0 * i, kSide, kSide}; }
