@@ -30,6 +30,10 @@ if(RGBD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
+  # -O1 -g1 keeps line numbers in the reports and builds ~40 % faster than
+  # RelWithDebInfo's -O2 -g (the sanitizer build is most of .ci/run's time).
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
 endif()
 
 # Headers are included by project path ("tracking/box.h").
