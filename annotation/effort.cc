@@ -57,14 +57,14 @@ EffortResult SimulateAnnotation(tracking::Tracker& tracker,
     } else {
       ++result.corrections;
       session.SetFrame(i, Correction(truth[i]));
-      // A drawn box re-initialises the tracker; "fully occluded" leaves it
-      // searching, as in the GUI.
-      if (truth[i]) {
-        // A sliver of a target (a few pixels at the image border) can be too
-        // small for a tracker: it proposes nothing until the next drawn box.
+      // The tracker learns of the correction as in the GUI. A sliver of a
+      // target (a few pixels at the image border) can be too small for a
+      // tracker: it proposes nothing until the next drawn box; so does a
+      // tracker that gives up when told the target is not visible.
+      if (tracking || truth[i]) {
         try {
-          tracker.Init(*frame, *truth[i]);
-          tracking = true;
+          tracking = tracking ? tracker.Correct(*frame, truth[i])
+                              : (tracker.Init(*frame, *truth[i]), true);
         } catch (const std::invalid_argument&) {
           tracking = false;
         }

@@ -17,9 +17,9 @@ namespace rgbd::annotation {
 // session); the proposal is accepted when it agrees with the ground truth
 // (overlap at least accept_iou, or both say "no box"); otherwise the person
 // corrects the frame (one correction: the true box, or "fully occluded"),
-// and the tracker starts again from a corrected box. A box the tracker
-// refuses (a sliver at the border) leaves it without proposals until the
-// next drawn box.
+// and the tracker is told (Tracker::Correct, as the GUI does). A tracker
+// that gives up on "fully occluded", or refuses a box (a sliver at the
+// border), proposes nothing until the next drawn box.
 struct EffortOptions {
   double accept_iou = 0.7;
 

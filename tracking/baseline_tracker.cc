@@ -42,7 +42,8 @@ bool BaselineOptions::Check() const {
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
          recovery_search_factor >= 1.0 && recovery_search_growth >= 0.0 &&
-         max_recovery_search_factor >= recovery_search_factor;
+         max_recovery_search_factor >= recovery_search_factor &&
+         max_correction_aspect_change >= 1.0;
 }
 
 BaselineOptions BaselineVariant(const std::string& name) {
@@ -73,23 +74,28 @@ bool BaselineTracker::HasDepth(const RgbdFrame& frame) const {
          frame.depth.size() == frame.color.size();
 }
 
-void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
+Box BaselineTracker::CheckedBox(const RgbdFrame& frame, const Box& box, const char* caller) const {
+  const std::string where = std::string("BaselineTracker::") + caller + ": ";
   if (frame.color.empty() || frame.color.type() != CV_8UC3) {
-    throw std::invalid_argument("BaselineTracker::Init: the colour image must be CV_8UC3");
+    throw std::invalid_argument(where + "the colour image must be CV_8UC3");
   }
-  if (!box.IsValid()) throw std::invalid_argument("BaselineTracker::Init: invalid box");
+  if (!box.IsValid()) throw std::invalid_argument(where + "invalid box");
   const MaybeBox clipped = ClipToImage(box, frame.color.cols, frame.color.rows);
   if (!clipped || clipped->w < 4 || clipped->h < 4) {
-    throw std::invalid_argument("BaselineTracker::Init: box " + ToString(box) +
-                                " is (nearly) outside the image");
+    throw std::invalid_argument(where + "box " + ToString(box) + " is (nearly) outside the image");
   }
+  return *clipped;
+}
+
+void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
+  const Box clipped = CheckedBox(frame, box, "Init");
   width_ = frame.color.cols;
   height_ = frame.color.rows;
   SvmDetectorOptions detector_options = options_.detector;
   detector_options.hog.use_depth = options_.use_depth_features && HasDepth(frame);
   detector_ = SvmDetector(detector_options);
-  detector_.Train(frame, *clipped);
-  box_ = *clipped;
+  detector_.Train(frame, clipped);
+  box_ = clipped;
   target_area_ = box_.Area();
   state_ = BaselineState{};
   if (options_.use_depth_model && HasDepth(frame)) {
@@ -105,6 +111,63 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   updates_ = 0;
   previous_gray_ = Grey(frame.color);
   initialised_ = true;
+}
+
+bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
+  if (!initialised_ || frame.color.cols != width_ || frame.color.rows != height_) {
+    if (box) Init(frame, *box);
+    return initialised_;
+  }
+  if (!box) {
+    // Told the target is hidden or gone: search for it from its last box.
+    if (!state_.occluded && options_.handle_occlusion && HasDepth(frame) &&
+        state_.target.IsValid()) {
+      EnterOcclusion(frame, box_);
+    } else if (!state_.occluded) {
+      // Without occlusion handling the tracker has no search state: it
+      // stays where it was and proposes what it finds there.
+      depth_velocity_mm_ = 0.0;
+    }
+    previous_gray_ = Grey(frame.color);
+    state_.model_box = box_;
+    return true;
+  }
+  const Box clipped = CheckedBox(frame, *box, "Correct");
+  // The target's depth near the model (and its predicted motion), not the
+  // box's nearest big mode.
+  if (options_.use_depth_model && HasDepth(frame)) {
+    state_.target = FitVisibleTargetDepth(frame.depth, clipped, options_.depth);
+    depth_velocity_mm_ = 0.0;
+  }
+  // The tracked box keeps the template's shape (the detector's windows
+  // have it) at the corrected box's centre and area, unless the shape
+  // changed too much for the SVM.
+  const double aspect = box_.w / box_.h;
+  const double corrected = clipped.w / clipped.h;
+  const double change = std::max(aspect / corrected, corrected / aspect);
+  if (change > options_.max_correction_aspect_change) {
+    detector_.Train(frame, clipped);
+    box_ = clipped;
+  } else {
+    const double area = clipped.Area();
+    const double w = std::sqrt(area * aspect), h = std::sqrt(area / aspect);
+    box_ = Box{clipped.CenterX() - 0.5 * w, clipped.CenterY() - 0.5 * h, w, h};
+    const MaybeBox inside = ClipToImage(box_, width_, height_);
+    if (inside && inside->w >= 4 && inside->h >= 4) detector_.Update(frame, *inside);
+  }
+  target_area_ = box_.Area();
+  SetReference();
+  state_.occluded = false;
+  state_.occluder = DepthGaussian{};
+  state_.occluder_box.reset();
+  state_.occlusion_likelihood = 0.0;
+  state_.model_box = box_;
+  state_.detector_confidence = 1.0;
+  state_.flow_confidence = 1.0;
+  occluded_frames_ = 0;
+  weak_frames_ = 0;
+  previous_gray_ = Grey(frame.color);
+  return true;
 }
 
 TrackResult BaselineTracker::Update(const RgbdFrame& frame) {

@@ -103,6 +103,9 @@ struct BaselineOptions {
   // mu_then / mu_now: a rigid target's size from its depth.
   bool scale_from_depth = true;
   double depth_scale_rate = 0.2;
+  // Correct(): a box whose aspect differs from the tracked one's by more
+  // than this factor retrains the SVM from scratch.
+  double max_correction_aspect_change = 1.2;
 
   bool Check() const;
 };
@@ -133,6 +136,14 @@ class BaselineTracker : public Tracker {
   std::string Name() const override { return name_; }
   void Init(const RgbdFrame& frame, const Box& box) override;
   TrackResult Update(const RgbdFrame& frame) override;
+  // A box: a new positive of the SVM, with hard negatives around it (a
+  // fresh SVM when the target's shape changed by more than
+  // max_correction_aspect_change), and the target's depth refitted as the
+  // depth that touches all four sides of the drawn box
+  // (FitVisibleTargetDepth: the box around a person holds more wall than
+  // person, and the box around a half-hidden animal its occluder). None:
+  // the occlusion state, which searches for the target. Returns true.
+  bool Correct(const RgbdFrame& frame, const MaybeBox& box) override;
 
   const BaselineOptions& Options() const { return options_; }
   const BaselineState& State() const { return state_; }
@@ -147,6 +158,8 @@ class BaselineTracker : public Tracker {
   TrackResult Track(const RgbdFrame& frame, const cv::Mat& gray);
   TrackResult SearchWhileOccluded(const RgbdFrame& frame, const cv::Mat& gray);
   void EnterOcclusion(const RgbdFrame& frame, const Box& box);
+  // The checks of Init(): the box clipped to the image.
+  Box CheckedBox(const RgbdFrame& frame, const Box& box, const char* caller) const;
   // Takes `followed` as the target's depth model (rescaling box_ by the
   // depth change)
   // and, every update_interval calls, the SVM.

@@ -1,6 +1,7 @@
 #include "tracking/depth_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -44,6 +45,24 @@ struct BoxGrid {
     }
   }
 };
+
+// TightenToDepth: a pixel within this of a row's plane depth (or three
+// times the Kinect's noise there) lies on the plane.
+constexpr double kPlaneToleranceMm = 40.0;
+
+float Median(std::vector<float>& values) {
+  auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// FitVisibleTargetDepth: the edge strips are this fraction of the box; a
+// mode touches a side when this share of the strip's pixels (and at least
+// two) are at its depth; modes below kVisibleModeMinMass of the biggest are
+// noise.
+constexpr double kEdgeFraction = 0.1;
+constexpr double kEdgeMinShare = 0.02;
+constexpr double kVisibleModeMinMass = 0.08;
 
 double SigmaFloor(double mean_mm, const DepthModelOptions& options) {
   return options.min_sigma_mm + 2.0 * KinectDepthSigmaMm(mean_mm);
@@ -192,6 +211,49 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
   return FitDominantNearest(Sample(depth, grid), CountPixels(grid), options);
 }
 
+DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
+                                    const Box& box,
+                                    const DepthModelOptions& options) {
+  if (!options.Check()) throw std::invalid_argument("FitVisibleTargetDepth: invalid options");
+  const BoxGrid grid(depth, box, options.max_samples);
+  const std::vector<float> depths = Sample(depth, grid);
+  const int pixels = CountPixels(grid);
+  const std::vector<Mode> modes = FindModes(depths, options.bin_mm);
+  double biggest = 0.0;
+  for (const Mode& m : modes) biggest = std::max(biggest, m.mass);
+  const int nx = (grid.rect.width + grid.step - 1) / grid.step;
+  const int ny = (grid.rect.height + grid.step - 1) / grid.step;
+  const int edge_x = std::max(1, static_cast<int>(std::lround(kEdgeFraction * nx)));
+  const int edge_y = std::max(1, static_cast<int>(std::lround(kEdgeFraction * ny)));
+  for (const Mode& m : modes) {  // nearest first
+    if (m.mass < kVisibleModeMinMass * biggest) continue;
+    const DepthGaussian g = Refine(depths, m.depth_mm, pixels, options);
+    if (!g.IsValid()) continue;
+    // Samples at the target's depth in each side's edge strip, and the
+    // strips' sizes.
+    std::array<int, 4> hits{}, sizes{};
+    const double reach = options.agree_sigmas * g.sigma_mm;
+    grid.ForEach(depth, [&](int x, int y, uint16_t d) {
+      const int cx = (x - grid.rect.x) / grid.step;
+      const int cy = (y - grid.rect.y) / grid.step;
+      const bool on = d > 0 && std::abs(d - g.mean_mm) <= reach;
+      const std::array<bool, 4> in = {cx < edge_x, cx >= nx - edge_x, cy < edge_y,
+                                      cy >= ny - edge_y};
+      for (size_t k = 0; k < 4; ++k) {
+        if (!in[k]) continue;
+        ++sizes[k];
+        hits[k] += on ? 1 : 0;
+      }
+    });
+    bool touches = true;
+    for (size_t k = 0; k < 4; ++k) {
+      touches = touches && hits[k] >= 2 && hits[k] >= kEdgeMinShare * sizes[k];
+    }
+    if (touches) return g;
+  }
+  return FitDominantNearest(depths, pixels, options);
+}
+
 DepthGaussian FitDepthNear(const cv::Mat& depth,
                            const Box& box,
                            const DepthGaussian& prior,
@@ -278,7 +340,8 @@ MaybeBox TightenToDepth(const cv::Mat& depth,
                         const DepthGaussian& target,
                         const DepthModelOptions& options,
                         double context,
-                        double min_fill) {
+                        double min_fill,
+                        bool skip_planes) {
   if (!target.IsValid() || !box.IsValid()) return std::nullopt;
   const Box grown{box.x - context * box.w,
                   box.y - context * box.h,
@@ -290,11 +353,42 @@ MaybeBox TightenToDepth(const cv::Mat& depth,
   const int nx = (grid.rect.width + step - 1) / step;
   const int ny = (grid.rect.height + step - 1) / step;
   const double reach = options.agree_sigmas * target.sigma_mm;
+  // A row's background: where both ends of the grown region (its outer
+  // context) have the same depth, the row crosses a plane at that depth
+  // (the floor a person stands on, a frontal wall). Pixels on that plane
+  // are not the target even where they agree with its depth, which keeps
+  // the floor at a person's feet from widening the box.
+  const int end_cells = std::max(
+      1, static_cast<int>(std::lround(0.5 * context / (1 + 2 * context) * nx)));
+  const double plane_tolerance =
+      std::max(kPlaneToleranceMm, 3.0 * KinectDepthSigmaMm(target.mean_mm));
+  std::vector<double> plane(static_cast<size_t>(ny), -1.0);
+  if (skip_planes) {
+    std::vector<float> left, right;
+    for (int cy = 0; cy < ny; ++cy) {
+      const int y = grid.rect.y + cy * step;
+      const uint16_t* row = depth.ptr<uint16_t>(y);
+      left.clear();
+      right.clear();
+      for (int cx = 0; cx < end_cells; ++cx) {
+        const uint16_t l = row[grid.rect.x + cx * step];
+        const uint16_t r = row[grid.rect.x + (nx - 1 - cx) * step];
+        if (l > 0) left.push_back(l);
+        if (r > 0) right.push_back(r);
+      }
+      if (left.empty() || right.empty()) continue;
+      const double l = Median(left), r = Median(right);
+      if (std::abs(l - r) < plane_tolerance) plane[static_cast<size_t>(cy)] = 0.5 * (l + r);
+    }
+  }
   cv::Mat agree(ny, nx, CV_8UC1, cv::Scalar(0));
   int count = 0;
   grid.ForEach(depth, [&](int x, int y, uint16_t d) {
     if (d == 0 || std::abs(d - target.mean_mm) > reach) return;
-    agree.at<uint8_t>((y - grid.rect.y) / step, (x - grid.rect.x) / step) = 1;
+    const int cy = (y - grid.rect.y) / step;
+    const double background = plane[static_cast<size_t>(cy)];
+    if (background > 0 && std::abs(d - background) < plane_tolerance) return;
+    agree.at<uint8_t>(cy, (x - grid.rect.x) / step) = 1;
     ++count;
   });
   const double box_cells = box.Area() / (static_cast<double>(step) * step);
@@ -348,7 +442,10 @@ Box RecentreOnDepth(const cv::Mat& depth,
                     const Box& box,
                     const DepthGaussian& target,
                     const DepthModelOptions& options) {
-  const MaybeBox region = TightenToDepth(depth, box, target, options, options.recentre_context);
+  // Without skipping planes: the tracker's dynamics were tuned on this
+  // (skipping them here cost RGBOcc 4 points of success on the suite).
+  const MaybeBox region = TightenToDepth(depth, box, target, options, options.recentre_context,
+                                         0.2, /*skip_planes=*/false);
   if (!region) return box;
   const double dx = std::clamp(options.recentre_rate * (region->CenterX() - box.CenterX()),
                                -options.max_recentre * box.w,

@@ -85,6 +85,16 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
                              const Box& box,
                              const DepthModelOptions& options = {});
 
+// The target's Gaussian for a box that is the minimal box around the
+// visible target (a box a person drew): the nearest mode whose pixels touch
+// all four sides of the box, as the target's do, where the wall behind a
+// person or an occluder in front usually does not (a person fills 15 % of
+// their box; the wall can fill more). FitTargetDepth's choice when no mode
+// touches all four.
+DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
+                                    const Box& box,
+                                    const DepthModelOptions& options = {});
+
 // The target's Gaussian while tracking: the mode of the box's depths
 // nearest `prior` (within search_sigmas), refined. Invalid when no depth of
 // the box is near the prior.
@@ -139,6 +149,7 @@ MaybeBox TightenToDepth(const cv::Mat& depth,
                         const DepthGaussian& target,
                         const DepthModelOptions& options = {},
                         double context = 0.1,
-                        double min_fill = 0.2);
+                        double min_fill = 0.2,
+                        bool skip_planes = true);
 
 }  // namespace rgbd::tracking

@@ -42,6 +42,12 @@ const std::vector<RegistryEntry>& Registry() {
 
 }  // namespace
 
+bool Tracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
+  if (!box) return false;
+  Init(frame, *box);
+  return true;
+}
+
 std::vector<std::string> TrackerNames() {
   std::vector<std::string> names;
   for (const RegistryEntry& entry : Registry()) names.emplace_back(entry.name);

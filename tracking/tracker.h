@@ -29,6 +29,16 @@ class Tracker {
   // The target in the next frame: a box with a confidence in [0, 1], or no
   // box when the tracker says the target is not visible.
   virtual TrackResult Update(const RgbdFrame& frame) = 0;
+
+  // The annotator's correction of the frame last given to Init() or
+  // Update(): the true box there, or none when the target is not visible
+  // (fully occluded or out of view). Returns whether the tracker goes on:
+  // after false, Update() must wait for the next Init(). The default
+  // re-initialises from a box and gives up without one (a tracker that
+  // cannot look for a lost target would only propose the background);
+  // trackers that can keep what they learnt and search override it. Throws
+  // std::invalid_argument as Init() does for a box it cannot take.
+  virtual bool Correct(const RgbdFrame& frame, const MaybeBox& box);
 };
 
 // Every name CreateTracker accepts, in a stable order.

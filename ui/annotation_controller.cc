@@ -292,14 +292,24 @@ void AnnotationController::StepForward() {
 void AnnotationController::Propose(int from, int to) {
   if (!session_ || to >= session_->Length()) return;
   const FrameAnnotation& previous = session_->At(from);
-  if (!previous.IsAnnotated() || !previous.box || session_->At(to).IsConfirmed()) return;
+  if (!previous.IsAnnotated() || session_->At(to).IsConfirmed()) return;
+  // The tracker is live when it proposed the previous frame: then a
+  // correction there (another box, or none) is told to it, and it keeps
+  // what it learnt; otherwise it starts from the previous frame's box.
+  const bool live = tracker_ && tracker_frame_ == from;
+  if (!live && !previous.box) return;
   try {
     tracking::Sequence* sequence = sequence_->sequence();
-    if (!tracker_) tracker_ = Factory()();
-    // Re-initialise only when the tracker was elsewhere or the box it left
-    // on the previous frame was corrected since.
-    if (tracker_frame_ != from || tracker_box_ != previous.box) {
+    if (!live) {
+      if (!tracker_) tracker_ = Factory()();
       tracker_->Init(*sequence->Frame(from), *previous.box);
+    } else if (tracker_box_ != previous.box &&
+               !tracker_->Correct(*sequence->Frame(from), previous.box)) {
+      // This tracker cannot search for a target it was told is gone: no
+      // proposals until the next drawn box.
+      tracker_.reset();
+      tracker_frame_ = -1;
+      return;
     }
     const auto frame = sequence_->frame();
     if (!frame) return;

@@ -38,7 +38,8 @@ DepthPanelData ComputeDepthPanelData(const cv::Mat& depth,
   if (data.histogram.valid == 0) return data;
   tracking::DepthModelOptions options;
   options.max_samples = max_samples;
-  data.target = tracking::FitTargetDepth(depth, *box, options);
+  // The box is the minimal box around the visible target (drawn or proposed).
+  data.target = tracking::FitVisibleTargetDepth(depth, *box, options);
   if (!data.target.IsValid()) return data;
   data.occluder = tracking::FitOccluderDepth(depth, *box, data.target, options);
   data.occlusion = tracking::OcclusionLikelihood(depth, *box, data.target, max_samples);

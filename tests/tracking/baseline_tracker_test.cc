@@ -154,6 +154,47 @@ TEST(BaselineTrackerTest, NoBoxWhileFullyOccludedThenRecovers) {
               hidden, hidden_without_box, kept_boxes, recovered - last_hidden);
 }
 
+// The annotator's corrections: the depth of a corrected box is the depth
+// that touches its four sides (the person, where the wall fills more of
+// the box), the tracker goes on from the box, and "not visible" makes it
+// search.
+TEST(BaselineTrackerTest, CorrectionsKeepTheTargetsDepthAndGoOn) {
+  const Clip& clip = Demo();
+  BaselineTracker tracker(BaselineVariant("rgbdocc"), "rgbdocc");
+  tracker.Init(clip.frames[0], *clip.truth[0]);
+  const double person_mm = tracker.State().target.mean_mm;
+  for (int i = 1; i <= 10; ++i) tracker.Update(clip.frames[static_cast<size_t>(i)]);
+  const RgbdFrame& frame = clip.frames[10];
+  const Box truth = *clip.truth[10];
+  // From scratch, the box's nearest big mode is the wall behind the person.
+  ASSERT_GT(FitTargetDepth(frame.depth, truth).mean_mm, person_mm + 1000.0);
+  ASSERT_TRUE(tracker.Correct(frame, truth));
+  EXPECT_NEAR(tracker.State().target.mean_mm, person_mm, 300.0);
+  EXPECT_FALSE(tracker.State().occluded);
+  ASSERT_TRUE(tracker.State().model_box.has_value());
+  EXPECT_NEAR(tracker.State().model_box->CenterX(), truth.CenterX(), 1.0);
+  EXPECT_NEAR(tracker.State().model_box->CenterY(), truth.CenterY(), 1.0);
+  int good = 0;
+  for (int i = 11; i <= 20; ++i) {
+    const TrackResult r = tracker.Update(clip.frames[static_cast<size_t>(i)]);
+    good += r.box && clip.truth[static_cast<size_t>(i)] &&
+            Iou(*r.box, *clip.truth[static_cast<size_t>(i)]) >= 0.5;
+  }
+  EXPECT_GE(good, 8) << "of the 10 frames after the correction";
+
+  // "Not visible": the occlusion state, which searches; true (it goes on).
+  EXPECT_TRUE(tracker.Correct(clip.frames[20], std::nullopt));
+  EXPECT_TRUE(tracker.State().occluded);
+  // A box it cannot take is refused as by Init.
+  EXPECT_THROW(tracker.Correct(clip.frames[20], Box{-50, -50, 20, 20}), std::invalid_argument);
+
+  // Before Init a box starts it; nothing to go on without one.
+  BaselineTracker fresh(BaselineVariant("rgbdocc"), "rgbdocc");
+  EXPECT_FALSE(fresh.Correct(clip.frames[0], std::nullopt));
+  EXPECT_TRUE(fresh.Correct(clip.frames[0], *clip.truth[0]));
+  EXPECT_TRUE(fresh.Update(clip.frames[1]).box.has_value());
+}
+
 // Replay: each variant started from shifted boxes on an unoccluded clip
 // stays on the target.
 TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {

@@ -138,6 +138,54 @@ TEST(DepthModelTest, TightenFindsTheTargetAndKeepsTheFloorOut) {
   EXPECT_FALSE(TightenToDepth(Flat(5000), loose, g).has_value());
 }
 
+TEST(DepthModelTest, TightenSkipsTheFloorRowsEvenAtALowFill) {
+  // The tracker's fill (0.05, to keep a person's arms): without skipping
+  // the floor, its band at the feet's depth puts every column on.
+  cv::Mat depth = Flat(5000);
+  const cv::Rect target(140, 80, 40, 100);
+  const int bottom = target.y + target.height;
+  for (int y = 120; y < kHeight; ++y) depth.row(y).setTo(2000 + 20 * (bottom - y));
+  depth(target).setTo(2000);
+  AddNoise(depth, 8.0, 6);
+  const Box tracked{135, 75, 50, 110};
+  const DepthGaussian g = FitTargetDepth(depth, Box{145, 90, 30, 80});
+  ASSERT_NEAR(g.mean_mm, 2000.0, 10.0);
+  const MaybeBox tight = TightenToDepth(depth, tracked, g, {}, 0.1, 0.05);
+  ASSERT_TRUE(tight.has_value());
+  EXPECT_NEAR(tight->x, target.x, 2.0);
+  EXPECT_NEAR(tight->Right(), target.x + target.width, 2.0);
+  EXPECT_NEAR(tight->y, target.y, 2.0);
+  EXPECT_NEAR(tight->Bottom(), bottom, 4.0);
+  const MaybeBox floored = TightenToDepth(depth, tracked, g, {}, 0.1, 0.05, false);
+  ASSERT_TRUE(floored.has_value());
+  EXPECT_GT(floored->w, target.width + 8);  // the band widened it
+  EXPECT_GT(floored->Bottom(), bottom + 4);
+}
+
+TEST(DepthModelTest, TheVisibleTargetTouchesAllFourSidesOfItsBox) {
+  // A thin figure (a head and body column, arms as a bar) at 3000 mm in
+  // front of a wall at 5000 mm that fills most of the figure's minimal box.
+  cv::Mat depth = Flat(5000);
+  depth(cv::Rect(150, 60, 12, 120)).setTo(3000);  // body, top to bottom
+  depth(cv::Rect(120, 100, 72, 8)).setTo(3000);   // arms, left to right
+  AddNoise(depth, 10.0, 7);
+  const Box person{120, 60, 72, 120};
+  EXPECT_NEAR(FitTargetDepth(depth, person).mean_mm, 5000.0, 20.0);  // the wall
+  EXPECT_NEAR(FitVisibleTargetDepth(depth, person).mean_mm, 3000.0, 20.0);
+
+  // An animal at 3000 mm behind a crate at 1500 mm that covers the lower
+  // right of its box: the crate is nearer and bigger but touches only two
+  // sides.
+  cv::Mat scene = Flat(5000);
+  scene(cv::Rect(100, 100, 100, 60)).setTo(3000);  // the animal's visible part
+  scene(cv::Rect(130, 120, 70, 80)).setTo(1500);   // crate, to below the box
+  scene(cv::Rect(100, 100, 20, 20)).setTo(5000);   // a corner of wall
+  AddNoise(scene, 10.0, 8);
+  const Box animal{100, 100, 100, 60};
+  EXPECT_NEAR(FitTargetDepth(scene, animal).mean_mm, 1500.0, 20.0);  // the crate
+  EXPECT_NEAR(FitVisibleTargetDepth(scene, animal).mean_mm, 3000.0, 20.0);
+}
+
 TEST(DepthModelTest, Histogram) {
   cv::Mat depth = Flat(3000);
   depth(cv::Rect(100, 60, 50, 100)).setTo(1510);

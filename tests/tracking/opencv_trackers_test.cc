@@ -18,6 +18,7 @@
 #include "tests/tracking/square_scene.h"
 #include "tracking/box.h"
 #include "tracking/synth_scene.h"
+#include "tracking/thread_rand.h"
 #include "tracking/tracker.h"
 
 namespace rgbd::tracking {
@@ -99,6 +100,22 @@ TEST_P(OpenCvTrackerTest, ReInitStartsAgain) {
   const TrackResult result = tracker->Update(scene.Render(TruthAt(6), 6));
   ASSERT_TRUE(result.box) << GetParam().name;
   EXPECT_GT(Iou(*result.box, TruthAt(6)), 0.5) << GetParam().name;
+}
+
+TEST_P(OpenCvTrackerTest, CorrectionsRestartFromTheBoxAndGiveUpWithoutOne) {
+  // The default Tracker::Correct: a box re-initialises (the tracker jumps
+  // to the corrected place), none means "stop proposing". Seeded: MIL's
+  // samples come from rand(), and at some states it slips off the square.
+  SeedThreadRand(1);
+  std::unique_ptr<Tracker> tracker = CreateTracker(GetParam().name);
+  const Scene scene;
+  tracker->Init(scene.Render(TruthAt(0), 0), TruthAt(0));
+  tracker->Update(scene.Render(TruthAt(1), 1));
+  EXPECT_TRUE(tracker->Correct(scene.Render(TruthAt(5), 5), TruthAt(5)));
+  const TrackResult result = tracker->Update(scene.Render(TruthAt(6), 6));
+  ASSERT_TRUE(result.box) << GetParam().name;
+  EXPECT_GT(Iou(*result.box, TruthAt(6)), 0.5) << GetParam().name;
+  EXPECT_FALSE(tracker->Correct(scene.Render(TruthAt(6), 6), std::nullopt));
 }
 
 TEST_P(OpenCvTrackerTest, BoxesStayInsideTheImage) {

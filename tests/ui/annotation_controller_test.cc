@@ -76,6 +76,32 @@ class StepTracker : public tracking::Tracker {
   double confidence_ = 1.0;
 };
 
+// Takes corrections itself (as the baseline does) and records them; told
+// the target is gone, it proposes "no box" and goes on.
+class CorrectableTracker : public tracking::Tracker {
+ public:
+  explicit CorrectableTracker(std::shared_ptr<std::vector<tracking::MaybeBox>> corrections)
+      : corrections_(std::move(corrections)) {}
+  std::string Name() const override { return "correctable"; }
+  void Init(const tracking::RgbdFrame& /*frame*/, const tracking::Box& box) override {
+    box_ = box;
+  }
+  tracking::TrackResult Update(const tracking::RgbdFrame& /*frame*/) override {
+    if (!box_) return {std::nullopt, 0.5};
+    box_->x += 1;
+    return {box_, 0.9};
+  }
+  bool Correct(const tracking::RgbdFrame& /*frame*/, const tracking::MaybeBox& box) override {
+    corrections_->push_back(box);
+    box_ = box;
+    return true;
+  }
+
+ private:
+  std::shared_ptr<std::vector<tracking::MaybeBox>> corrections_;
+  tracking::MaybeBox box_;
+};
+
 std::unique_ptr<MainWindow> ShownWindow() {
   auto window = std::make_unique<MainWindow>();
   window->show();
@@ -239,6 +265,39 @@ TEST_F(AnnotationControllerTest, StepsReinitialiseTheTrackerOnlyAfterACorrection
   QTest::keyClick(view, Qt::Key_Q);
   QTest::keyClick(view, Qt::Key_F);
   EXPECT_FALSE(session->At(4).IsAnnotated());
+}
+
+TEST_F(AnnotationControllerTest, ALiveTrackerIsToldOfCorrectionsAndSearchesThroughOcclusions) {
+  auto window = ShownWindow();
+  ASSERT_TRUE(window->OpenSequence(SeqDir()));
+  AnnotationController* annotation = window->annotation();
+  auto corrections = std::make_shared<std::vector<tracking::MaybeBox>>();
+  annotation->SetTrackerFactory(
+      [corrections] { return std::make_unique<CorrectableTracker>(corrections); });
+  annotation::AnnotationSession* session = annotation->session();
+  ASSERT_TRUE(session->Clear(1, 7));
+  FrameView* view = window->frameView();
+  QTest::keyClick(view, Qt::Key_F);
+  QTest::keyClick(view, Qt::Key_F);
+  ExpectBox(session->At(2).box, 6, 5, 10, 8);
+  EXPECT_TRUE(corrections->empty());
+  // A nudge at frame 2 reaches the tracker as a correction, not a restart.
+  QTest::keyClick(view, Qt::Key_Right);
+  QTest::keyClick(view, Qt::Key_F);
+  ASSERT_EQ(corrections->size(), 1u);
+  ExpectBox(corrections->at(0), 7, 5, 10, 8);
+  ExpectBox(session->At(3).box, 8, 5, 10, 8);
+  // "Fully occluded" at frame 3: told, it goes on and proposes "no box".
+  QTest::keyClick(view, Qt::Key_Q);
+  QTest::keyClick(view, Qt::Key_F);
+  ASSERT_EQ(corrections->size(), 2u);
+  EXPECT_FALSE(corrections->at(1).has_value());
+  EXPECT_EQ(session->At(4).provenance, Provenance::kUnreviewedProposal);
+  EXPECT_FALSE(session->At(4).box.has_value());
+  // Its "no box" accepted as it is, the next step asks it again.
+  QTest::keyClick(view, Qt::Key_F);
+  EXPECT_EQ(session->At(5).provenance, Provenance::kUnreviewedProposal);
+  EXPECT_EQ(corrections->size(), 2u);
 }
 
 TEST_F(AnnotationControllerTest, TracksForwardOffTheGuiThreadUntilTheConfidenceDrops) {
