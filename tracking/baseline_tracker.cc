@@ -120,19 +120,21 @@ bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
   }
   if (!box) {
     // Told the target is hidden or gone: search for it from its last box.
-    if (!state_.occluded && options_.handle_occlusion && HasDepth(frame) &&
-        state_.target.IsValid()) {
-      EnterOcclusion(frame, box_);
-    } else if (!state_.occluded) {
-      // Without occlusion handling the tracker has no search state: it
-      // stays where it was and proposes what it finds there.
-      depth_velocity_mm_ = 0.0;
-    }
+    // Without occlusion handling (or a depth model) there is no search
+    // state, and it would only propose the background: give up.
+    if (state_.occluded) return true;
+    if (!options_.handle_occlusion || !HasDepth(frame) || !state_.target.IsValid()) return false;
+    EnterOcclusion(frame, box_);
     previous_gray_ = Grey(frame.color);
-    state_.model_box = box_;
     return true;
   }
   const Box clipped = CheckedBox(frame, *box, "Correct");
+  if (state_.occluded && clipped.Area() < options_.recover_min_area * target_area_) {
+    // A sliver of a target that is still mostly hidden: the models stay
+    // those of the whole target, and the search goes on.
+    previous_gray_ = Grey(frame.color);
+    return true;
+  }
   // The target's depth near the model (and its predicted motion), not the
   // box's nearest big mode.
   if (options_.use_depth_model && HasDepth(frame)) {

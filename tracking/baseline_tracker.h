@@ -96,8 +96,10 @@ struct BaselineOptions {
   // TightenToDepth's min_fill: a column (row) belongs to the target when it
   // holds this fraction of the fullest one's agreeing pixels. Low enough to
   // keep a person's arms and a carried bag (the ground truth boxes them);
-  // 0.2 cut them off and cost 8 points of success on the suite.
-  double tighten_min_fill = 0.05;
+  // 0.2 cut them off and cost 8 points of success on the suite. Since the
+  // floor's rows are skipped, 0.02 keeps an outstretched arm (0.05 did not:
+  // 10.5 against 8.9 corrections per 100 frames in `effort`).
+  double tighten_min_fill = 0.02;
   // At each model update the box's size moves depth_scale_rate of the way
   // to the size the target had at the start (or at its last recovery) times
   // mu_then / mu_now: a rigid target's size from its depth.
@@ -141,8 +143,11 @@ class BaselineTracker : public Tracker {
   // max_correction_aspect_change), and the target's depth refitted as the
   // depth that touches all four sides of the drawn box
   // (FitVisibleTargetDepth: the box around a person holds more wall than
-  // person, and the box around a half-hidden animal its occluder). None:
-  // the occlusion state, which searches for the target. Returns true.
+  // person, and the box around a half-hidden animal its occluder); while
+  // occluded, a box under recover_min_area of the target's area only
+  // lets the search go on (a sliver of a target still mostly hidden).
+  // None: the occlusion state, which searches for the target; false (give
+  // up) without occlusion handling or a depth model.
   bool Correct(const RgbdFrame& frame, const MaybeBox& box) override;
 
   const BaselineOptions& Options() const { return options_; }

@@ -57,12 +57,16 @@ float Median(std::vector<float>& values) {
 }
 
 // FitVisibleTargetDepth: the edge strips are this fraction of the box; a
-// mode touches a side when this share of the strip's pixels (and at least
-// two) are at its depth; modes below kVisibleModeMinMass of the biggest are
-// noise.
+// surface touches a side when this share of the strip's samples (and at
+// least two) are nearer its depths than any other's (a thin arm is a few
+// samples); surfaces under kVisibleModeMinMass of the biggest are noise.
 constexpr double kEdgeFraction = 0.1;
-constexpr double kEdgeMinShare = 0.02;
+constexpr double kEdgeMinShare = 0.005;
 constexpr double kVisibleModeMinMass = 0.08;
+// Modes closer than kSurfaceGapMm are one surface (one object's parts),
+// which spans at most kSurfaceSpanMm (no chains through a floor).
+constexpr double kSurfaceGapMm = 300.0;
+constexpr double kSurfaceSpanMm = 500.0;
 
 double SigmaFloor(double mean_mm, const DepthModelOptions& options) {
   return options.min_sigma_mm + 2.0 * KinectDepthSigmaMm(mean_mm);
@@ -219,37 +223,60 @@ DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
   const std::vector<float> depths = Sample(depth, grid);
   const int pixels = CountPixels(grid);
   const std::vector<Mode> modes = FindModes(depths, options.bin_mm);
+  if (modes.empty()) return {};
+  // Surfaces: runs of modes less than kSurfaceGapMm apart and within
+  // kSurfaceSpanMm (a person's torso and legs are two modes), nearest
+  // first, each with its depth range, mass and biggest mode.
+  struct Surface {
+    double near_mm, far_mm, mass, peak_mm, peak_mass;
+  };
+  std::vector<Surface> surfaces;
+  for (const Mode& m : modes) {
+    if (surfaces.empty() || m.depth_mm - surfaces.back().far_mm >= kSurfaceGapMm ||
+        m.depth_mm - surfaces.back().near_mm > kSurfaceSpanMm) {
+      surfaces.push_back({m.depth_mm, m.depth_mm, 0.0, m.depth_mm, 0.0});
+    }
+    Surface& s = surfaces.back();
+    s.far_mm = m.depth_mm;
+    s.mass += m.mass;
+    if (m.mass > s.peak_mass) s.peak_mm = m.depth_mm, s.peak_mass = m.mass;
+  }
   double biggest = 0.0;
-  for (const Mode& m : modes) biggest = std::max(biggest, m.mass);
+  for (const Surface& s : surfaces) biggest = std::max(biggest, s.mass);
+  // Each sample of the four edge strips goes to the surface nearest its
+  // depth; hits[surface][side] counts them.
   const int nx = (grid.rect.width + grid.step - 1) / grid.step;
   const int ny = (grid.rect.height + grid.step - 1) / grid.step;
   const int edge_x = std::max(1, static_cast<int>(std::lround(kEdgeFraction * nx)));
   const int edge_y = std::max(1, static_cast<int>(std::lround(kEdgeFraction * ny)));
-  for (const Mode& m : modes) {  // nearest first
-    if (m.mass < kVisibleModeMinMass * biggest) continue;
-    const DepthGaussian g = Refine(depths, m.depth_mm, pixels, options);
-    if (!g.IsValid()) continue;
-    // Samples at the target's depth in each side's edge strip, and the
-    // strips' sizes.
-    std::array<int, 4> hits{}, sizes{};
-    const double reach = options.agree_sigmas * g.sigma_mm;
-    grid.ForEach(depth, [&](int x, int y, uint16_t d) {
-      const int cx = (x - grid.rect.x) / grid.step;
-      const int cy = (y - grid.rect.y) / grid.step;
-      const bool on = d > 0 && std::abs(d - g.mean_mm) <= reach;
-      const std::array<bool, 4> in = {cx < edge_x, cx >= nx - edge_x, cy < edge_y,
-                                      cy >= ny - edge_y};
-      for (size_t k = 0; k < 4; ++k) {
-        if (!in[k]) continue;
-        ++sizes[k];
-        hits[k] += on ? 1 : 0;
+  std::vector<std::array<int, 4>> hits(surfaces.size(), std::array<int, 4>{});
+  std::array<int, 4> sizes{};
+  grid.ForEach(depth, [&](int x, int y, uint16_t d) {
+    const int cx = (x - grid.rect.x) / grid.step;
+    const int cy = (y - grid.rect.y) / grid.step;
+    const std::array<bool, 4> in = {cx < edge_x, cx >= nx - edge_x, cy < edge_y, cy >= ny - edge_y};
+    if (!(in[0] || in[1] || in[2] || in[3])) return;
+    size_t nearest = surfaces.size();
+    if (d > 0) {
+      double best = 0.0;
+      for (size_t k = 0; k < surfaces.size(); ++k) {
+        const double distance = std::max({0.0, surfaces[k].near_mm - d, d - surfaces[k].far_mm});
+        if (nearest == surfaces.size() || distance < best) nearest = k, best = distance;
       }
-    });
-    bool touches = true;
-    for (size_t k = 0; k < 4; ++k) {
-      touches = touches && hits[k] >= 2 && hits[k] >= kEdgeMinShare * sizes[k];
     }
-    if (touches) return g;
+    for (size_t side = 0; side < 4; ++side) {
+      if (!in[side]) continue;
+      ++sizes[side];
+      if (nearest < surfaces.size()) ++hits[nearest][side];
+    }
+  });
+  for (size_t k = 0; k < surfaces.size(); ++k) {  // nearest first
+    if (surfaces[k].mass < kVisibleModeMinMass * biggest) continue;
+    bool touches = true;
+    for (size_t side = 0; side < 4; ++side) {
+      touches = touches && hits[k][side] >= 2 && hits[k][side] >= kEdgeMinShare * sizes[side];
+    }
+    if (touches) return Refine(depths, surfaces[k].peak_mm, pixels, options);
   }
   return FitDominantNearest(depths, pixels, options);
 }

@@ -86,11 +86,12 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
                              const DepthModelOptions& options = {});
 
 // The target's Gaussian for a box that is the minimal box around the
-// visible target (a box a person drew): the nearest mode whose pixels touch
-// all four sides of the box, as the target's do, where the wall behind a
-// person or an occluder in front usually does not (a person fills 15 % of
-// their box; the wall can fill more). FitTargetDepth's choice when no mode
-// touches all four.
+// visible target (a box a person drew): the nearest surface (depth modes
+// less than 300 mm apart, spanning at most 500 mm: a person's torso and
+// legs) whose pixels touch all four sides of the box, as the target's do,
+// where an occluder in front usually does not and the wall behind comes
+// later (a person can fill only 15 % of their box, the wall more).
+// FitTargetDepth's choice when no surface touches all four.
 DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
                                     const Box& box,
                                     const DepthModelOptions& options = {});

@@ -12,7 +12,10 @@ FrameCache::FrameCache(int length, Loader loader, const FrameCacheOptions& optio
   if (length_ < 0) throw std::invalid_argument("FrameCache: negative length");
   if (!loader_) throw std::invalid_argument("FrameCache: no loader");
   if (!options_.Check()) throw std::invalid_argument("FrameCache: invalid options");
-  if (options_.prefetch) prefetcher_ = std::thread(&FrameCache::PrefetchLoop, this);
+  if (options_.prefetch) {
+    for (int i = 0; i < options_.prefetch_threads; ++i)
+      prefetchers_.emplace_back(&FrameCache::PrefetchLoop, this);
+  }
 }
 
 FrameCache::~FrameCache() {
@@ -22,7 +25,7 @@ FrameCache::~FrameCache() {
   }
   wake_.notify_all();
   // A load in progress finishes first; its frame is then dropped.
-  if (prefetcher_.joinable()) prefetcher_.join();
+  for (std::thread& prefetcher : prefetchers_) prefetcher.join();
 }
 
 std::shared_ptr<const RgbdFrame> FrameCache::Get(int index) {
@@ -34,7 +37,7 @@ std::shared_ptr<const RgbdFrame> FrameCache::Get(int index) {
   if (index != cursor_) direction_ = index > cursor_ ? 1 : -1;
   cursor_ = index;
   ++generation_;
-  wake_.notify_one();
+  wake_.notify_all();  // every prefetch thread
 
   // A frame being prefetched is waited for rather than read twice.
   loaded_.wait(lock, [&] { return in_flight_.count(index) == 0; });

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -21,11 +22,15 @@ struct FrameCacheOptions {
   // Frames to read ahead in the direction of travel, and behind it.
   int prefetch_ahead = 12;
   int prefetch_behind = 4;
-  // Whether a background thread prefetches at all.
+  // Whether background threads prefetch at all, and how many: decoding a
+  // 640x480 PNG pair takes ~20 ms, so two keep ahead of a held F key (and
+  // of 30 fps playback) with time to spare.
   bool prefetch = true;
+  int prefetch_threads = 2;
 
   bool Check() const {
-    return budget_bytes > 0 && prefetch_ahead >= 0 && prefetch_behind >= 0;
+    return budget_bytes > 0 && prefetch_ahead >= 0 && prefetch_behind >= 0 &&
+           prefetch_threads >= 1;
   }
 };
 
@@ -118,7 +123,7 @@ class FrameCache {
   std::unordered_set<int> failed_;     // prefetch failed; retried only by Get
   bool stop_ = false;
   Stats stats_;
-  std::thread prefetcher_;
+  std::vector<std::thread> prefetchers_;
 };
 
 }  // namespace rgbd::tracking

@@ -209,7 +209,7 @@ void PointCloudView::Recompute() {
   cloud_ = {};
   if (frame_ && frame_->camera.Check() && !frame_->depth.empty() &&
       frame_->depth.type() == CV_16UC1) {
-    // The depth panel's fits (the tracker's FitTargetDepth / FitOccluderDepth
+    // The depth panel's fits (FitVisibleTargetDepth / FitOccluderDepth
     // on the same samples), so that both docks agree.
     const DepthPanelData depth = ComputeDepthPanelData(frame_->depth, box_);
     target_ = depth.target;

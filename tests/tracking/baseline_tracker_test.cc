@@ -188,6 +188,17 @@ TEST(BaselineTrackerTest, CorrectionsKeepTheTargetsDepthAndGoOn) {
   // A box it cannot take is refused as by Init.
   EXPECT_THROW(tracker.Correct(clip.frames[20], Box{-50, -50, 20, 20}), std::invalid_argument);
 
+  // While occluded, a sliver (under recover_min_area of the target) does
+  // not replace the models: the search goes on.
+  const Box sliver{truth.x, truth.y, 0.3 * truth.w, 0.3 * truth.h};
+  EXPECT_TRUE(tracker.Correct(clip.frames[20], sliver));
+  EXPECT_TRUE(tracker.State().occluded);
+  // Without occlusion handling there is no search: it gives up.
+  BaselineTracker plain(BaselineVariant("rgbd"), "rgbd");
+  plain.Init(clip.frames[0], *clip.truth[0]);
+  plain.Update(clip.frames[1]);
+  EXPECT_FALSE(plain.Correct(clip.frames[1], std::nullopt));
+
   // Before Init a box starts it; nothing to go on without one.
   BaselineTracker fresh(BaselineVariant("rgbdocc"), "rgbdocc");
   EXPECT_FALSE(fresh.Correct(clip.frames[0], std::nullopt));

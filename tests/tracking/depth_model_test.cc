@@ -163,15 +163,19 @@ TEST(DepthModelTest, TightenSkipsTheFloorRowsEvenAtALowFill) {
 }
 
 TEST(DepthModelTest, TheVisibleTargetTouchesAllFourSidesOfItsBox) {
-  // A thin figure (a head and body column, arms as a bar) at 3000 mm in
-  // front of a wall at 5000 mm that fills most of the figure's minimal box.
+  // A thin figure (a head and body column, arms as a bar) at 3000 mm, its
+  // legs 200 mm farther (two modes, one surface), in front of a wall at
+  // 5000 mm that fills most of the figure's minimal box.
   cv::Mat depth = Flat(5000);
-  depth(cv::Rect(150, 60, 12, 120)).setTo(3000);  // body, top to bottom
+  depth(cv::Rect(150, 60, 12, 60)).setTo(3000);   // head and body
+  depth(cv::Rect(150, 120, 12, 60)).setTo(3200);  // legs, to the bottom
   depth(cv::Rect(120, 100, 72, 8)).setTo(3000);   // arms, left to right
   AddNoise(depth, 10.0, 7);
   const Box person{120, 60, 72, 120};
   EXPECT_NEAR(FitTargetDepth(depth, person).mean_mm, 5000.0, 20.0);  // the wall
-  EXPECT_NEAR(FitVisibleTargetDepth(depth, person).mean_mm, 3000.0, 20.0);
+  const DepthGaussian visible = FitVisibleTargetDepth(depth, person);
+  EXPECT_GT(visible.mean_mm, 2980.0);
+  EXPECT_LT(visible.mean_mm, 3220.0);
 
   // An animal at 3000 mm behind a crate at 1500 mm that covers the lower
   // right of its box: the crate is nearer and bigger but touches only two

@@ -1,5 +1,6 @@
 #include "tracking/frame_cache.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -225,6 +226,40 @@ TEST(FrameCacheTest, GetOfAFrameBeingPrefetchedWaitsInsteadOfReadingItTwice) {
   EXPECT_EQ(loader.Loads(1), 1);
   EXPECT_EQ(loader.Loads(2), 1);
   EXPECT_EQ(cache.stats().misses, 1) << "only frame 0 was read by Get";
+}
+
+// Several prefetch threads decode frames side by side (a PNG pair takes
+// ~20 ms: one thread alone would fall behind a held F key).
+TEST(FrameCacheTest, PrefetchThreadsLoadFramesSideBySide) {
+  for (int threads : {1, 2}) {
+    std::mutex mutex;
+    int active = 0, most = 0, loaded = 0;
+    const FrameCache::Loader load = [&](int index) {
+      if (index > 0) {  // frame 0 is the Get's own read
+        std::lock_guard<std::mutex> lock(mutex);
+        most = std::max(most, ++active);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      std::lock_guard<std::mutex> lock(mutex);
+      if (index > 0) --active, ++loaded;
+      return MakeFrame(index);
+    };
+    FrameCacheOptions options = Options(20, 4, 0);
+    options.prefetch_threads = threads;
+    {
+      FrameCache cache(100, load, options);
+      cache.Get(0);
+      ASSERT_TRUE(Eventually([&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return loaded >= 4;
+      }));
+      for (int i = 1; i <= 4; ++i) EXPECT_EQ(cache.Get(i)->index, i);
+    }
+    EXPECT_EQ(most, threads) << threads << " prefetch thread(s)";
+  }
+  FrameCacheOptions none = Options(20);
+  none.prefetch_threads = 0;
+  EXPECT_FALSE(none.Check());
 }
 
 TEST(FrameCacheTest, ScrubbingBackPrefetchesBehind) {
