@@ -115,8 +115,10 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
 
 bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
   if (!initialised_ || frame.color.cols != width_ || frame.color.rows != height_) {
-    if (box) Init(frame, *box);
-    return initialised_;
+    // Nothing learnt that fits this frame: a box starts afresh.
+    if (!box) return false;
+    Init(frame, *box);
+    return true;
   }
   if (!box) {
     // Told the target is hidden or gone: search for it from its last box.
@@ -135,8 +137,9 @@ bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
     previous_gray_ = Grey(frame.color);
     return true;
   }
-  // The target's depth near the model (and its predicted motion), not the
-  // box's nearest big mode.
+  // The drawn box is the minimal box around the visible target: its depth
+  // is the surface touching all four sides, not the box's nearest big mode
+  // (the wall behind a person, the crate in front of an animal).
   if (options_.use_depth_model && HasDepth(frame)) {
     state_.target = FitVisibleTargetDepth(frame.depth, clipped, options_.depth);
     depth_velocity_mm_ = 0.0;
