@@ -137,6 +137,31 @@ DepthGaussian Refine(const std::vector<float>& depths,
   return g;
 }
 
+// Mean and deviation of all the depths of a surface whose modes lie from
+// near_mm to far_mm (a mode reaches about two bins either side).
+DepthGaussian SurfaceGaussian(const std::vector<float>& depths,
+                              double near_mm,
+                              double far_mm,
+                              int pixels,
+                              const DepthModelOptions& options) {
+  const double lo = near_mm - 2 * options.bin_mm, hi = far_mm + 2 * options.bin_mm;
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (float d : depths) {
+    if (d < lo || d > hi) continue;
+    sum += d;
+    sum2 += static_cast<double>(d) * d;
+    ++n;
+  }
+  if (n == 0) return {};
+  DepthGaussian g;
+  g.mean_mm = sum / n;
+  g.sigma_mm = std::max(std::sqrt(std::max(0.0, sum2 / n - g.mean_mm * g.mean_mm)),
+                        SigmaFloor(g.mean_mm, options));
+  g.weight = pixels > 0 ? static_cast<double>(n) / pixels : 0.0;
+  return g;
+}
+
 int CountPixels(const BoxGrid& grid) {
   const int nx = (grid.rect.width + grid.step - 1) / grid.step;
   const int ny = (grid.rect.height + grid.step - 1) / grid.step;
@@ -217,7 +242,8 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
 
 DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
                                     const Box& box,
-                                    const DepthModelOptions& options) {
+                                    const DepthModelOptions& options,
+                                    bool whole_surface) {
   if (!options.Check()) throw std::invalid_argument("FitVisibleTargetDepth: invalid options");
   const BoxGrid grid(depth, box, options.max_samples);
   const std::vector<float> depths = Sample(depth, grid);
@@ -276,7 +302,10 @@ DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
     for (size_t side = 0; side < 4; ++side) {
       touches = touches && hits[k][side] >= 2 && hits[k][side] >= kEdgeMinShare * sizes[side];
     }
-    if (touches) return Refine(depths, surfaces[k].peak_mm, pixels, options);
+    if (!touches) continue;
+    return whole_surface
+               ? SurfaceGaussian(depths, surfaces[k].near_mm, surfaces[k].far_mm, pixels, options)
+               : Refine(depths, surfaces[k].peak_mm, pixels, options);
   }
   return FitDominantNearest(depths, pixels, options);
 }

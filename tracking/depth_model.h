@@ -91,10 +91,14 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
 // legs) whose pixels touch all four sides of the box, as the target's do,
 // where an occluder in front usually does not and the wall behind comes
 // later (a person can fill only 15 % of their box, the wall more).
-// FitTargetDepth's choice when no surface touches all four.
+// FitTargetDepth's choice when no surface touches all four. The Gaussian
+// is refined around the surface's biggest mode (the tracker's choice: a
+// tighter model), or with whole_surface spans all of it (the Depth dock's:
+// a walking person's torso and legs are one target).
 DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
                                     const Box& box,
-                                    const DepthModelOptions& options = {});
+                                    const DepthModelOptions& options = {},
+                                    bool whole_surface = false);
 
 // The target's Gaussian while tracking: the mode of the box's depths
 // nearest `prior` (within search_sigmas), refined. Invalid when no depth of

@@ -39,7 +39,7 @@ DepthPanelData ComputeDepthPanelData(const cv::Mat& depth,
   tracking::DepthModelOptions options;
   options.max_samples = max_samples;
   // The box is the minimal box around the visible target (drawn or proposed).
-  data.target = tracking::FitVisibleTargetDepth(depth, *box, options);
+  data.target = tracking::FitVisibleTargetDepth(depth, *box, options, /*whole_surface=*/true);
   if (!data.target.IsValid()) return data;
   data.occluder = tracking::FitOccluderDepth(depth, *box, data.target, options);
   data.occlusion = tracking::OcclusionLikelihood(depth, *box, data.target, max_samples);

@@ -176,6 +176,12 @@ TEST(DepthModelTest, TheVisibleTargetTouchesAllFourSidesOfItsBox) {
   const DepthGaussian visible = FitVisibleTargetDepth(depth, person);
   EXPECT_GT(visible.mean_mm, 2980.0);
   EXPECT_LT(visible.mean_mm, 3220.0);
+  // The whole surface: torso and legs within 2.5 sigma of one Gaussian.
+  const DepthGaussian whole = FitVisibleTargetDepth(depth, person, {}, true);
+  EXPECT_GT(whole.mean_mm, 3020.0);
+  EXPECT_LT(whole.mean_mm, 3180.0);
+  EXPECT_LT(std::abs(3000.0 - whole.mean_mm), 2.5 * whole.sigma_mm);
+  EXPECT_LT(std::abs(3200.0 - whole.mean_mm), 2.5 * whole.sigma_mm);
 
   // An animal at 3000 mm behind a crate at 1500 mm that covers the lower
   // right of its box: the crate is nearer and bigger but touches only two
