@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "tracking/hog_features.h"
@@ -35,6 +36,10 @@ struct BoxGrid {
       step = static_cast<int>(std::ceil(std::sqrt(area / max_samples)));
     }
   }
+
+  // Sampled columns and rows.
+  int Cols() const { return (rect.width + step - 1) / step; }
+  int Rows() const { return (rect.height + step - 1) / step; }
 
   // f(x, y, depth) for every sampled pixel, depth 0 when missing.
   template <typename F>
@@ -107,6 +112,30 @@ std::vector<Mode> FindModes(const std::vector<float>& depths, double bin_mm) {
   return modes;
 }
 
+// Mean and deviation (at least the sigma floor) of the depths in [lo, hi],
+// and their share of the box's pixels; nothing when there are none.
+std::optional<DepthGaussian> FitRange(const std::vector<float>& depths,
+                                      double lo,
+                                      double hi,
+                                      int pixels,
+                                      const DepthModelOptions& options) {
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (float d : depths) {
+    if (d < lo || d > hi) continue;
+    sum += d;
+    sum2 += static_cast<double>(d) * d;
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  DepthGaussian g;
+  g.mean_mm = sum / n;
+  const double var = std::max(0.0, sum2 / n - g.mean_mm * g.mean_mm);
+  g.sigma_mm = std::max(std::sqrt(var), SigmaFloor(g.mean_mm, options));
+  g.weight = pixels > 0 ? static_cast<double>(n) / pixels : 0.0;
+  return g;
+}
+
 // Mean and deviation of the depths within fit_sigmas of the estimate,
 // iterated from `start`.
 DepthGaussian Refine(const std::vector<float>& depths,
@@ -117,22 +146,11 @@ DepthGaussian Refine(const std::vector<float>& depths,
   g.mean_mm = start_mm;
   g.sigma_mm = std::max(options.bin_mm, SigmaFloor(start_mm, options));
   for (int iteration = 0; iteration < 4; ++iteration) {
-    const double lo = g.mean_mm - options.fit_sigmas * g.sigma_mm;
-    const double hi = g.mean_mm + options.fit_sigmas * g.sigma_mm;
-    double sum = 0.0, sum2 = 0.0;
-    int n = 0;
-    for (float d : depths) {
-      if (d < lo || d > hi) continue;
-      sum += d;
-      sum2 += static_cast<double>(d) * d;
-      ++n;
-    }
-    if (n == 0) break;
-    const double mean = sum / n;
-    const double var = std::max(0.0, sum2 / n - mean * mean);
-    g.mean_mm = mean;
-    g.sigma_mm = std::max(std::sqrt(var), SigmaFloor(mean, options));
-    g.weight = pixels > 0 ? static_cast<double>(n) / pixels : 0.0;
+    const std::optional<DepthGaussian> fit =
+        FitRange(depths, g.mean_mm - options.fit_sigmas * g.sigma_mm,
+                 g.mean_mm + options.fit_sigmas * g.sigma_mm, pixels, options);
+    if (!fit) break;
+    g = *fit;
   }
   return g;
 }
@@ -144,29 +162,12 @@ DepthGaussian SurfaceGaussian(const std::vector<float>& depths,
                               double far_mm,
                               int pixels,
                               const DepthModelOptions& options) {
-  const double lo = near_mm - 2 * options.bin_mm, hi = far_mm + 2 * options.bin_mm;
-  double sum = 0.0, sum2 = 0.0;
-  int n = 0;
-  for (float d : depths) {
-    if (d < lo || d > hi) continue;
-    sum += d;
-    sum2 += static_cast<double>(d) * d;
-    ++n;
-  }
-  if (n == 0) return {};
-  DepthGaussian g;
-  g.mean_mm = sum / n;
-  g.sigma_mm = std::max(std::sqrt(std::max(0.0, sum2 / n - g.mean_mm * g.mean_mm)),
-                        SigmaFloor(g.mean_mm, options));
-  g.weight = pixels > 0 ? static_cast<double>(n) / pixels : 0.0;
-  return g;
+  return FitRange(depths, near_mm - 2 * options.bin_mm, far_mm + 2 * options.bin_mm, pixels,
+                  options)
+      .value_or(DepthGaussian{});
 }
 
-int CountPixels(const BoxGrid& grid) {
-  const int nx = (grid.rect.width + grid.step - 1) / grid.step;
-  const int ny = (grid.rect.height + grid.step - 1) / grid.step;
-  return nx * ny;
-}
+int CountPixels(const BoxGrid& grid) { return grid.Cols() * grid.Rows(); }
 
 std::vector<float> Sample(const cv::Mat& depth, const BoxGrid& grid) {
   std::vector<float> out;
@@ -271,8 +272,8 @@ DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
   for (const Surface& s : surfaces) biggest = std::max(biggest, s.mass);
   // Each sample of the four edge strips goes to the surface nearest its
   // depth; hits[surface][side] counts them.
-  const int nx = (grid.rect.width + grid.step - 1) / grid.step;
-  const int ny = (grid.rect.height + grid.step - 1) / grid.step;
+  const int nx = grid.Cols();
+  const int ny = grid.Rows();
   const int edge_x = std::max(1, static_cast<int>(std::lround(kEdgeFraction * nx)));
   const int edge_y = std::max(1, static_cast<int>(std::lround(kEdgeFraction * ny)));
   std::vector<std::array<int, 4>> hits(surfaces.size(), std::array<int, 4>{});
@@ -406,8 +407,8 @@ MaybeBox TightenToDepth(const cv::Mat& depth,
   const BoxGrid grid(depth, grown, options.max_samples);
   if (grid.rect.area() == 0) return std::nullopt;
   const int step = grid.step;
-  const int nx = (grid.rect.width + step - 1) / step;
-  const int ny = (grid.rect.height + step - 1) / step;
+  const int nx = grid.Cols();
+  const int ny = grid.Rows();
   const double reach = options.agree_sigmas * target.sigma_mm;
   // A row's background: where both ends of the grown region (its outer
   // context) have the same depth, the row crosses a plane at that depth
