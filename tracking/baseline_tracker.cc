@@ -96,21 +96,25 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   detector_ = SvmDetector(detector_options);
   detector_.Train(frame, clipped);
   box_ = clipped;
+  StartFrom(frame, options_.use_depth_model && HasDepth(frame)
+                       ? FitTargetDepth(frame.depth, box_, options_.depth)
+                       : DepthGaussian{});
+  depth_velocity_mm_ = 0.0;
+  updates_ = 0;
+  initialised_ = true;
+}
+
+void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& target) {
   target_area_ = box_.Area();
   state_ = BaselineState{};
-  if (options_.use_depth_model && HasDepth(frame)) {
-    state_.target = FitTargetDepth(frame.depth, box_, options_.depth);
-  }
+  state_.target = target;
   SetReference();
   state_.model_box = box_;
   state_.detector_confidence = 1.0;
   state_.flow_confidence = 1.0;
   occluded_frames_ = 0;
   weak_frames_ = 0;
-  depth_velocity_mm_ = 0.0;
-  updates_ = 0;
   previous_gray_ = Grey(frame.color);
-  initialised_ = true;
 }
 
 bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
@@ -140,8 +144,9 @@ bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
   // The drawn box is the minimal box around the visible target: its depth
   // is the surface touching all four sides, not the box's nearest big mode
   // (the wall behind a person, the crate in front of an animal).
+  DepthGaussian target = state_.target;
   if (options_.use_depth_model && HasDepth(frame)) {
-    state_.target = FitVisibleTargetDepth(frame.depth, clipped, options_.depth);
+    target = FitVisibleTargetDepth(frame.depth, clipped, options_.depth);
     depth_velocity_mm_ = 0.0;
   }
   // The tracked box keeps the template's shape (the detector's windows
@@ -160,18 +165,7 @@ bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
     const MaybeBox inside = ClipToImage(box_, width_, height_);
     if (inside && inside->w >= 4 && inside->h >= 4) detector_.Update(frame, *inside);
   }
-  target_area_ = box_.Area();
-  SetReference();
-  state_.occluded = false;
-  state_.occluder = DepthGaussian{};
-  state_.occluder_box.reset();
-  state_.occlusion_likelihood = 0.0;
-  state_.model_box = box_;
-  state_.detector_confidence = 1.0;
-  state_.flow_confidence = 1.0;
-  occluded_frames_ = 0;
-  weak_frames_ = 0;
-  previous_gray_ = Grey(frame.color);
+  StartFrom(frame, target);
   return true;
 }
 

@@ -163,6 +163,9 @@ class BaselineTracker : public Tracker {
   TrackResult Track(const RgbdFrame& frame, const cv::Mat& gray);
   TrackResult SearchWhileOccluded(const RgbdFrame& frame, const cv::Mat& gray);
   void EnterOcclusion(const RgbdFrame& frame, const Box& box);
+  // Init() and Correct(): tracking starts from box_ and `target` (the
+  // target's area, the scale reference, the per-frame state), not occluded.
+  void StartFrom(const RgbdFrame& frame, const DepthGaussian& target);
   // The checks of Init(): the box clipped to the image.
   Box CheckedBox(const RgbdFrame& frame, const Box& box, const char* caller) const;
   // Takes `followed` as the target's depth model (rescaling box_ by the
