@@ -40,6 +40,7 @@ bool BaselineOptions::Check() const {
          unit(update_min_confidence) && unit(follow_depth_min_confidence) && depth_velocity_gain >= 0.0 &&
          depth_velocity_gain <= 1.0 && unit(depth_velocity_decay) && update_interval >= 1 && unit(occlusion_enter) &&
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
+         min_agreement_share > 0.0 && min_agreement_share <= 1.0 &&
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
          recovery_search_factor >= 1.0 && recovery_search_growth >= 0.0 &&
          max_recovery_search_factor >= recovery_search_factor &&
@@ -115,6 +116,15 @@ void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& tar
   occluded_frames_ = 0;
   weak_frames_ = 0;
   previous_gray_ = Grey(frame.color);
+  // A target mostly hidden in the box it starts from (a person behind a
+  // cabinet) agrees with its depth in little of any box around it.
+  min_agreement_ = options_.depth.min_agreement;
+  if (target.IsValid() && HasDepth(frame)) {
+    min_agreement_ = std::min(
+        min_agreement_,
+        options_.min_agreement_share *
+            DepthAgreement(frame.depth, box_, target, options_.depth.agree_sigmas));
+  }
 }
 
 bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
@@ -142,11 +152,12 @@ bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
     return true;
   }
   // The drawn box is the minimal box around the visible target: its depth
-  // is the surface touching all four sides, not the box's nearest big mode
-  // (the wall behind a person, the crate in front of an animal).
+  // is the surface touching the box's sides, not the box's nearest big mode
+  // (the wall behind a person, the crate in front of an animal), and all of
+  // it (an arm swung behind the body is still the target).
   DepthGaussian target = state_.target;
   if (options_.use_depth_model && HasDepth(frame)) {
-    target = FitVisibleTargetDepth(frame.depth, clipped, options_.depth);
+    target = FitVisibleTargetDepth(frame.depth, clipped, options_.depth, /*whole_surface=*/true);
     depth_velocity_mm_ = 0.0;
   }
   // The tracked box keeps the template's shape (the detector's windows
@@ -238,7 +249,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
                                                             c.box,
                                                             state_.target,
                                                             options_.depth.agree_sigmas) <
-                                             options_.depth.min_agreement;
+                                             min_agreement_;
                                     }),
                      candidates.end());
   }
@@ -314,8 +325,10 @@ Box BaselineTracker::Reported(const RgbdFrame& frame, const Box& box) const {
       !state_.target.IsValid()) {
     return box;
   }
+  DepthModelOptions depth_options = options_.depth;
+  depth_options.min_agreement = min_agreement_;
   const MaybeBox tight = TightenToDepth(
-      frame.depth, box, state_.target, options_.depth, options_.tighten_context,
+      frame.depth, box, state_.target, depth_options, options_.tighten_context,
       options_.tighten_min_fill);
   if (!tight || Iou(*tight, box) < 0.3) return box;
   return *tight;

@@ -98,8 +98,15 @@ struct BaselineOptions {
   // keep a person's arms and a carried bag (the ground truth boxes them);
   // 0.2 cut them off and cost 8 points of success on the suite. Since the
   // floor's rows are skipped, 0.02 keeps an outstretched arm (0.05 did not:
-  // 10.5 against 8.9 corrections per 100 frames in `effort`).
-  double tighten_min_fill = 0.02;
+  // 10.5 against 8.9 corrections per 100 frames in `effort`); since the
+  // ground is skipped too, 0.01 keeps a tail (6.2 against 6.0).
+  double tighten_min_fill = 0.01;
+  // A candidate (and the reported box) agrees with the target's depth when
+  // depth.min_agreement of its pixels do, or this share of the agreement of
+  // the box the tracker started from (Init or Correct), if that is less: a
+  // person mostly behind a cabinet fills little of the box that bounds what
+  // is visible of them.
+  double min_agreement_share = 0.5;
   // At each model update the box's size moves depth_scale_rate of the way
   // to the size the target had at the start (or at its last recovery) times
   // mu_then / mu_now: a rigid target's size from its depth.
@@ -190,6 +197,7 @@ class BaselineTracker : public Tracker {
   cv::Size2d reference_size_;
   double reference_depth_mm_ = 0.0;
   int occluded_frames_ = 0;
+  double min_agreement_ = 0.2;  // see BaselineOptions::min_agreement_share
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
   int updates_ = 0;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "tracking/hog_features.h"
 
 namespace rgbd::tracking {
@@ -59,6 +61,62 @@ float Median(std::vector<float>& values) {
   auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), middle, values.end());
   return *middle;
+}
+
+// Ground cells of a grid: the depth falls steadily going down the image (a
+// horizontal surface seen from above: the floor, a table top) by more than
+// the noise and less than a jump, kGroundStepPx above and below; those
+// connected to the grid's sides or bottom are the ground the target stands
+// on (a ball's upper half falls the same way but is surrounded by the
+// background). 1 for a ground cell.
+constexpr double kGroundStepPx = 18.0;
+constexpr double kGroundMaxJump = 0.12;  // of the depth, per 8 pixels of step
+
+cv::Mat GroundCells(const cv::Mat& depth, const BoxGrid& grid) {
+  const int nx = grid.Cols();
+  const int ny = grid.Rows();
+  const int k = std::max(1, static_cast<int>(std::lround(kGroundStepPx / grid.step)));
+  const double step_px = static_cast<double>(k) * grid.step;
+  const auto at = [&](int cx, int cy) -> double {
+    return depth.at<uint16_t>(grid.rect.y + cy * grid.step, grid.rect.x + cx * grid.step);
+  };
+  cv::Mat falling(ny, nx, CV_8UC1, cv::Scalar(0));
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      const double d = at(cx, cy);
+      if (d <= 0.0) continue;
+      const double noise = 3.0 * std::sqrt(2.0) * KinectDepthSigmaMm(d);
+      const double jump = kGroundMaxJump * d * step_px / 8.0;
+      const auto falls = [&](double nearer, double farther) {
+        return farther - nearer > noise && farther - nearer < jump;
+      };
+      // The neighbours with a depth (inside the grid, no hole) all agree.
+      const double above = cy - k >= 0 ? at(cx, cy - k) : 0.0;
+      const double below = cy + k < ny ? at(cx, cy + k) : 0.0;
+      if (above <= 0.0 && below <= 0.0) continue;
+      if ((above <= 0.0 || falls(d, above)) && (below <= 0.0 || falls(below, d))) {
+        falling.at<uint8_t>(cy, cx) = 255;
+      }
+    }
+  }
+  cv::Mat labels;
+  const int n = cv::connectedComponents(falling, labels, 8, CV_32S);
+  std::vector<uint8_t> grounded(static_cast<size_t>(n), 0);
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      if (cx == 0 || cx == nx - 1 || cy == ny - 1) {
+        grounded[static_cast<size_t>(labels.at<int>(cy, cx))] = 1;
+      }
+    }
+  }
+  grounded[0] = 0;  // not falling
+  cv::Mat ground(ny, nx, CV_8UC1);
+  for (int cy = 0; cy < ny; ++cy) {
+    for (int cx = 0; cx < nx; ++cx) {
+      ground.at<uint8_t>(cy, cx) = grounded[static_cast<size_t>(labels.at<int>(cy, cx))];
+    }
+  }
+  return ground;
 }
 
 // FitVisibleTargetDepth: the edge strips are this fraction of the box; a
@@ -297,18 +355,34 @@ DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
       if (nearest < surfaces.size()) ++hits[nearest][side];
     }
   });
+  // The nearest surface touching all four sides; else one touching three
+  // (a depth shadow or an arm swung behind the body can leave a side
+  // without): the box's dominant nearest mode if it is one of those (an
+  // occluder over one side touches three too), else the nearest.
+  const auto fit = [&](const Surface& s) {
+    return whole_surface ? SurfaceGaussian(depths, s.near_mm, s.far_mm, pixels, options)
+                         : Refine(depths, s.peak_mm, pixels, options);
+  };
+  std::vector<size_t> three_sided;
   for (size_t k = 0; k < surfaces.size(); ++k) {  // nearest first
     if (surfaces[k].mass < kVisibleModeMinMass * biggest) continue;
-    bool touches = true;
+    int sides = 0;
     for (size_t side = 0; side < 4; ++side) {
-      touches = touches && hits[k][side] >= 2 && hits[k][side] >= kEdgeMinShare * sizes[side];
+      sides += hits[k][side] >= 2 && hits[k][side] >= kEdgeMinShare * sizes[side];
     }
-    if (!touches) continue;
-    return whole_surface
-               ? SurfaceGaussian(depths, surfaces[k].near_mm, surfaces[k].far_mm, pixels, options)
-               : Refine(depths, surfaces[k].peak_mm, pixels, options);
+    if (sides == 4) return fit(surfaces[k]);
+    if (sides == 3) three_sided.push_back(k);
   }
-  return FitDominantNearest(depths, pixels, options);
+  const DepthGaussian dominant = FitDominantNearest(depths, pixels, options);
+  if (three_sided.empty()) return dominant;
+  for (size_t k : three_sided) {
+    const Surface& s = surfaces[k];
+    if (dominant.IsValid() && dominant.mean_mm >= s.near_mm - 2 * options.bin_mm &&
+        dominant.mean_mm <= s.far_mm + 2 * options.bin_mm) {
+      return whole_surface ? fit(s) : dominant;
+    }
+  }
+  return fit(surfaces[three_sided.front()]);
 }
 
 DepthGaussian FitDepthNear(const cv::Mat& depth,
@@ -438,11 +512,13 @@ MaybeBox TightenToDepth(const cv::Mat& depth,
       if (std::abs(l - r) < plane_tolerance) plane[static_cast<size_t>(cy)] = 0.5 * (l + r);
     }
   }
+  const cv::Mat ground = skip_planes ? GroundCells(depth, grid) : cv::Mat();
   cv::Mat agree(ny, nx, CV_8UC1, cv::Scalar(0));
   int count = 0;
   grid.ForEach(depth, [&](int x, int y, uint16_t d) {
     if (d == 0 || std::abs(d - target.mean_mm) > reach) return;
     const int cy = (y - grid.rect.y) / step;
+    if (!ground.empty() && ground.at<uint8_t>(cy, (x - grid.rect.x) / step)) return;
     const double background = plane[static_cast<size_t>(cy)];
     if (background > 0 && std::abs(d - background) < plane_tolerance) return;
     agree.at<uint8_t>(cy, (x - grid.rect.x) / step) = 1;

@@ -1,7 +1,6 @@
 #include "tracking/flow_tracker.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -11,15 +10,6 @@
 
 namespace rgbd::tracking {
 namespace {
-
-// One DIS instance per thread and preset: creating one allocates, and the
-// trackers of a batch run on several threads.
-cv::DISOpticalFlow& Dis(int preset) {
-  thread_local std::array<cv::Ptr<cv::DISOpticalFlow>, 3> instances;
-  cv::Ptr<cv::DISOpticalFlow>& dis = instances[static_cast<size_t>(preset)];
-  if (!dis) dis = cv::DISOpticalFlow::create(preset);
-  return *dis;
-}
 
 cv::Point2f SampleFlow(const cv::Mat& flow, cv::Point2f p) {
   const float x = std::clamp(p.x, 0.0f, static_cast<float>(flow.cols - 1));
@@ -113,9 +103,12 @@ FlowResult TrackBoxByFlow(const cv::Mat& previous,
   cv::blur(a, smooth_a, cv::Size(3, 3));
   cv::blur(b, smooth_b, cv::Size(3, 3));
   cv::Mat forward, backward;
-  cv::DISOpticalFlow& dis = Dis(options.dis_preset);
-  dis.calc(a, b, forward);
-  dis.calc(b, a, backward);
+  // A fresh DIS for every box: an instance keeps state between calls (its
+  // buffers and refinement stages), so a shared one made the flow depend on
+  // the boxes tracked before, on this thread, in other sequences.
+  const cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(options.dis_preset);
+  dis->calc(a, b, forward);
+  dis->calc(b, a, backward);
 
   // Grid points inside the box (the part in the image), in crop pixels.
   const int n = options.grid_points;
