@@ -118,6 +118,7 @@ void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& tar
   previous_gray_ = Grey(frame.color);
   // A target mostly hidden in the box it starts from (a person behind a
   // cabinet) agrees with its depth in little of any box around it.
+  extent_sigma_mm_ = target.IsValid() ? target.sigma_mm : 0.0;
   min_agreement_ = options_.depth.min_agreement;
   if (target.IsValid() && HasDepth(frame)) {
     min_agreement_ = std::min(
@@ -327,8 +328,12 @@ Box BaselineTracker::Reported(const RgbdFrame& frame, const Box& box) const {
   }
   DepthModelOptions depth_options = options_.depth;
   depth_options.min_agreement = min_agreement_;
+  // Following the depth narrows the Gaussian to the target's nearest
+  // part; the reported box keeps the depth extent the target started with.
+  DepthGaussian extent = state_.target;
+  extent.sigma_mm = std::max(extent.sigma_mm, extent_sigma_mm_);
   const MaybeBox tight = TightenToDepth(
-      frame.depth, box, state_.target, depth_options, options_.tighten_context,
+      frame.depth, box, extent, depth_options, options_.tighten_context,
       options_.tighten_min_fill);
   if (!tight || Iou(*tight, box) < 0.3) return box;
   return *tight;

@@ -197,6 +197,7 @@ class BaselineTracker : public Tracker {
   cv::Size2d reference_size_;
   double reference_depth_mm_ = 0.0;
   int occluded_frames_ = 0;
+  double extent_sigma_mm_ = 0.0;  // the target's depth spread at Init / Correct
   double min_agreement_ = 0.2;  // see BaselineOptions::min_agreement_share
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame

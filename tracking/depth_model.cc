@@ -127,9 +127,10 @@ constexpr double kEdgeFraction = 0.1;
 constexpr double kEdgeMinShare = 0.005;
 constexpr double kVisibleModeMinMass = 0.08;
 // Modes closer than kSurfaceGapMm are one surface (one object's parts),
-// which spans at most kSurfaceSpanMm (no chains through a floor).
+// which spans at most kSurfaceSpanMm (no chains through a floor; an animal
+// walking away spans 500 mm from rump to head).
 constexpr double kSurfaceGapMm = 300.0;
-constexpr double kSurfaceSpanMm = 500.0;
+constexpr double kSurfaceSpanMm = 700.0;
 
 double SigmaFloor(double mean_mm, const DepthModelOptions& options) {
   return options.min_sigma_mm + 2.0 * KinectDepthSigmaMm(mean_mm);
