@@ -206,6 +206,30 @@ TEST(BaselineTrackerTest, CorrectionsKeepTheTargetsDepthAndGoOn) {
   EXPECT_TRUE(fresh.Update(clip.frames[1]).box.has_value());
 }
 
+// A person walking behind a cabinet that hides most of their box: the
+// corrected box is still followed (its depth agrees in little of it), and
+// the reported box keeps the person's whole depth extent.
+TEST(BaselineTrackerTest, FollowsAPersonMostlyBehindACabinetAfterACorrection) {
+  const Clip clip = Render(SuiteSpec("synth_human_partial_textured"), 68);
+  BaselineTracker tracker(BaselineVariant("rgbdocc"), "rgbdocc");
+  tracker.Init(clip.frames[40], *clip.truth[40]);
+  for (size_t i = 41; i < 61; ++i) tracker.Update(clip.frames[i]);
+  ASSERT_TRUE(clip.truth[61].has_value());
+  const Box truth = *clip.truth[61];
+  const double agreement =
+      DepthAgreement(clip.frames[61].depth, truth,
+                     FitVisibleTargetDepth(clip.frames[61].depth, truth, {}, true), 2.5);
+  ASSERT_LT(agreement, DepthModelOptions{}.min_agreement);
+  ASSERT_TRUE(tracker.Correct(clip.frames[61], truth));
+  int followed = 0;
+  for (size_t i = 62; i < 68; ++i) {
+    const TrackResult r = tracker.Update(clip.frames[i]);
+    const bool ok = r.box && clip.truth[i] && Iou(*r.box, *clip.truth[i]) >= 0.5;
+    followed += ok;
+  }
+  EXPECT_GE(followed, 5) << "of the 6 frames after the correction";
+}
+
 // Replay: each variant started from shifted boxes on an unoccluded clip
 // stays on the target.
 TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {

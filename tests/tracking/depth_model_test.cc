@@ -196,6 +196,75 @@ TEST(DepthModelTest, TheVisibleTargetTouchesAllFourSidesOfItsBox) {
   EXPECT_NEAR(FitVisibleTargetDepth(scene, animal).mean_mm, 3000.0, 20.0);
 }
 
+TEST(DepthModelTest, TightenKeepsTheGroundOutBesideAnOccluder) {
+  // A target at 2000 mm on a floor that recedes 20 mm a row upwards; a crate
+  // at 1200 mm stands on the floor at the right end of the grown box, so no
+  // floor row has the same depth at both ends. The target's Gaussian is
+  // wide (a whole surface), so the floor near the feet agrees with it.
+  cv::Mat depth = Flat(5000);
+  const cv::Rect target(140, 80, 40, 100);
+  const int bottom = target.y + target.height;
+  for (int y = 120; y < kHeight; ++y) depth.row(y).setTo(2000 + 20 * (bottom - y));
+  depth(target).setTo(2000);
+  depth(cv::Rect(186, 150, 70, 90)).setTo(1200);  // the crate, to the image's bottom
+  AddNoise(depth, 8.0, 9);
+  const Box tracked{135, 75, 50, 110};
+  DepthGaussian g;
+  g.mean_mm = 2000.0;
+  g.sigma_mm = 60.0;
+  const MaybeBox tight = TightenToDepth(depth, tracked, g, {}, 0.1, 0.01);
+  ASSERT_TRUE(tight.has_value());
+  EXPECT_NEAR(tight->x, target.x, 2.0);
+  EXPECT_NEAR(tight->Right(), target.x + target.width, 2.0);
+  EXPECT_NEAR(tight->y, target.y, 2.0);
+  EXPECT_NEAR(tight->Bottom(), bottom, 4.0);
+  // Without skipping, the floor's band at the feet widens and lowers it.
+  const MaybeBox floored = TightenToDepth(depth, tracked, g, {}, 0.1, 0.01, false);
+  ASSERT_TRUE(floored.has_value());
+  EXPECT_LT(floored->x, target.x - 3);
+  EXPECT_GT(floored->Bottom(), bottom + 4);
+}
+
+TEST(DepthModelTest, TightenKeepsTheUpperHalfOfABall) {
+  // A ball's upper half recedes going up the image as a floor does, but it
+  // is surrounded by the wall, not connected to the box's sides.
+  cv::Mat depth = Flat(5000);
+  const cv::Point centre(160, 120);
+  constexpr int kRadius = 40;  // pixels; 150 mm
+  for (int y = centre.y - kRadius; y <= centre.y + kRadius; ++y) {
+    for (int x = centre.x - kRadius; x <= centre.x + kRadius; ++x) {
+      const double r2 = (std::pow(x - centre.x, 2) + std::pow(y - centre.y, 2)) / (kRadius * kRadius);
+      if (r2 <= 1.0) depth.at<uint16_t>(y, x) = static_cast<uint16_t>(2000 - 150 * std::sqrt(1 - r2));
+    }
+  }
+  AddNoise(depth, 5.0, 10);
+  const Box ball{120, 80, 81, 81};
+  const DepthGaussian g = FitTargetDepth(depth, ball);
+  const MaybeBox tight = TightenToDepth(depth, Box{118, 78, 85, 85}, g, {}, 0.1, 0.01);
+  ASSERT_TRUE(tight.has_value());
+  EXPECT_NEAR(tight->y, ball.y, 3.0);
+  EXPECT_NEAR(tight->Bottom(), ball.Bottom(), 3.0);
+  EXPECT_NEAR(tight->x, ball.x, 3.0);
+  EXPECT_NEAR(tight->Right(), ball.Right(), 3.0);
+}
+
+TEST(DepthModelTest, AVisibleTargetMayMissOneSide) {
+  // A person at 2700 mm, a band of missing depth down their left side (the
+  // sensor's shadow) and a cabinet at 1600 mm over their lower left,
+  // touching the box's left and bottom; a wall at 5400 mm. The person
+  // touches three sides, the cabinet two; the cabinet is the nearest mode
+  // with more than half the biggest mass.
+  cv::Mat depth = Flat(5400);
+  depth(cv::Rect(155, 40, 45, 160)).setTo(2700);  // the person
+  depth(cv::Rect(147, 40, 8, 80)).setTo(0);       // the shadow
+  depth(cv::Rect(140, 120, 40, 80)).setTo(1600);  // the cabinet
+  AddNoise(depth, 10.0, 11);
+  const Box person{140, 40, 60, 160};
+  EXPECT_NEAR(FitTargetDepth(depth, person).mean_mm, 1600.0, 20.0);
+  EXPECT_NEAR(FitVisibleTargetDepth(depth, person).mean_mm, 2700.0, 20.0);
+  EXPECT_NEAR(FitVisibleTargetDepth(depth, person, {}, true).mean_mm, 2700.0, 20.0);
+}
+
 TEST(DepthModelTest, Histogram) {
   cv::Mat depth = Flat(3000);
   depth(cv::Rect(100, 60, 50, 100)).setTo(1510);
