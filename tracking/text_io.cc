@@ -258,6 +258,16 @@ void WriteFileAtomically(const std::filesystem::path& file, const std::string& c
     std::filesystem::remove(temp, ec);
     throw DataError(file.string(), "cannot replace file: " + rename_error);
   }
+  // The rename is durable once the folder's entry is on disk. Best effort:
+  // the new contents are already in place, and some file systems refuse to
+  // sync a folder.
+  std::filesystem::path folder = file.parent_path();
+  if (folder.empty()) folder = ".";
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
 }
 
 }  // namespace rgbd::tracking

@@ -84,10 +84,21 @@ ReviewPanel::ReviewPanel(SequenceController* sequence, AnnotationController* ann
   status_label_->setObjectName("reviewStatusLabel");
   window->statusBar()->addPermanentWidget(status_label_);
   connect(annotation_, &AnnotationController::sessionChanged, this, [this] {
+    changed_.clear();
     Refresh();
     // A review left unfinished: show where it stands.
     const annotation::AnnotationSession* session = annotation_->session();
     if (session && annotation::CountOpen(session->reviewFlags()) > 0) ShowDock();
+  });
+  connect(annotation_, &AnnotationController::annotationChanged, this, [this](int first, int last) {
+    const annotation::AnnotationSession* session = annotation_->session();
+    if (!session || session->reviewFlags().empty()) return;
+    const std::size_t before = changed_.size();
+    for (int f = std::max(0, first); f <= last; ++f) changed_.insert(f);
+    if (changed_.size() != before) {
+      UpdateStatusLabel();
+      UpdateSummary();
+    }
   });
   // After the timeline, which clears its flags when a sequence opens.
   connect(sequence_, &SequenceController::opened, this, &ReviewPanel::Refresh);
@@ -225,13 +236,24 @@ void ReviewPanel::Refresh() {
           list_->topLevelItem(std::clamp(row, 0, list_->topLevelItemCount() - 1)));
     }
   }
-  const int open = annotation::CountOpen(flags);
   timeline_->SetFlagged(annotation::OpenFlagFrames(flags));
-  status_label_->setText(flags.empty() ? QString()
-                                       : tr("Review: %n open flag(s)", "", open));
+  UpdateStatusLabel();
   UpdateSummary();
   UpdateButtons();
   emit flagsChanged();
+}
+
+void ReviewPanel::UpdateStatusLabel() {
+  const annotation::AnnotationSession* session = annotation_->session();
+  if (!session || session->reviewFlags().empty()) {
+    status_label_->clear();
+    return;
+  }
+  QString text = tr("Review: %n open flag(s)", "", annotation::CountOpen(session->reviewFlags()));
+  if (!changed_.empty()) {
+    text += tr(" · %n frame(s) changed since the checks", "", static_cast<int>(changed_.size()));
+  }
+  status_label_->setText(text);
 }
 
 void ReviewPanel::UpdateSummary() {
@@ -257,6 +279,11 @@ void ReviewPanel::UpdateSummary() {
                   .arg(annotation::ToString(f.kind),
                        QString::fromStdString(f.message).toHtmlEscaped());
     }
+  }
+  if (!changed_.empty()) {
+    text += tr("<br><i>%n frame(s) changed since the checks ran: run them again to update "
+               "the flags.</i>",
+               "", static_cast<int>(changed_.size()));
   }
   summary_->setText(text);
 }
@@ -383,6 +410,9 @@ bool ReviewPanel::RunChecks() {
     emit failed(tr("Review ground truth"), tr("Another job is running."));
     return false;
   }
+  // The job checks the track as it is now.
+  changed_.clear();
+  UpdateStatusLabel();
   emit jobStarted(tr("Checking the ground truth of %1…").arg(QString::fromStdString(info.name)));
   return true;
 }

@@ -2,6 +2,7 @@
 
 #include <QObject>
 #include <QString>
+#include <set>
 
 #include "annotation/review.h"
 
@@ -27,6 +28,9 @@ class TimelineController;
 // ones or all), jumps to a flag's frame on double-click or Enter, and sets
 // a flag resolved, dismissed or open again. The open flags' frames go to the
 // timeline (J / Shift+J jump to them) and their count to the status bar.
+//
+// Frames changed after a run started are counted in the summary and the
+// status bar ("N changed since the checks"), until the next run.
 //
 // The flags live in the annotation session and are saved in the .rgbdann
 // file. They are not undo steps and not journaled (the journal replays frame
@@ -73,6 +77,8 @@ class ReviewPanel : public QObject {
   // from the session's flags.
   void Refresh();
   void UpdateButtons();
+  // "Review: N open flag(s)", and the frames changed since the checks.
+  void UpdateStatusLabel();
   // The counts, and the whole message of the current flag.
   void UpdateSummary();
   void ShowDock();
@@ -96,6 +102,9 @@ class ReviewPanel : public QObject {
   QLabel* status_label_ = nullptr;
   annotation::ReviewOptions options_;
   bool show_all_ = false;
+  // Frames changed (edits, undo, proposals) since the last run started: its
+  // flags may no longer hold there.
+  std::set<int> changed_;
 };
 
 }  // namespace rgbd::ui

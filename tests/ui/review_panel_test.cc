@@ -199,5 +199,29 @@ TEST_F(ReviewPanelTest, DismissLeavesTheTimelineAndTheStatusesSurviveReopening) 
   EXPECT_TRUE(window.timeline()->flagged().empty());
 }
 
+TEST_F(ReviewPanelTest, FramesChangedAfterTheChecksAreCountedUntilTheyRunAgain) {
+  RunChecks();
+  ASSERT_EQ(window.review()->statusLabel()->text(), "Review: 2 open flag(s)");
+  QLabel* summary = window.findChild<QLabel*>("reviewSummary");
+  ASSERT_NE(summary, nullptr);
+  EXPECT_FALSE(summary->text().contains("changed since"));
+  // Mend the size spike at frame 5 and nudge frame 7: two frames changed.
+  window.controller()->SetIndex(5);
+  ASSERT_TRUE(window.annotation()->SetBox(tracking::Box{15, 10, 16, 12}));
+  window.controller()->SetIndex(7);
+  ASSERT_TRUE(window.annotation()->Nudge(1, 0));
+  EXPECT_EQ(window.review()->statusLabel()->text(),
+            "Review: 2 open flag(s) · 2 frame(s) changed since the checks");
+  EXPECT_TRUE(summary->text().contains("2 frame(s) changed since the checks ran"));
+  // The same frame again: still two.
+  ASSERT_TRUE(window.annotation()->Nudge(1, 0));
+  EXPECT_TRUE(window.review()->statusLabel()->text().endsWith("2 frame(s) changed since the checks"));
+  // A new run checks the mended frame: one flag left, nothing stale.
+  RunChecks();
+  EXPECT_EQ(Rows(), std::vector<std::string>{"4 inconsistent open"});
+  EXPECT_EQ(window.review()->statusLabel()->text(), "Review: 1 open flag(s)");
+  EXPECT_FALSE(summary->text().contains("changed since"));
+}
+
 }  // namespace
 }  // namespace rgbd::ui
