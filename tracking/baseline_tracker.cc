@@ -116,9 +116,9 @@ void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& tar
   occluded_frames_ = 0;
   weak_frames_ = 0;
   previous_gray_ = Grey(frame.color);
+  extent_sigma_mm_ = target.IsValid() ? target.sigma_mm : 0.0;
   // A target mostly hidden in the box it starts from (a person behind a
   // cabinet) agrees with its depth in little of any box around it.
-  extent_sigma_mm_ = target.IsValid() ? target.sigma_mm : 0.0;
   min_agreement_ = options_.depth.min_agreement;
   if (target.IsValid() && HasDepth(frame)) {
     min_agreement_ = std::min(

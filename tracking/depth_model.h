@@ -87,14 +87,17 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
 
 // The target's Gaussian for a box that is the minimal box around the
 // visible target (a box a person drew): the nearest surface (depth modes
-// less than 300 mm apart, spanning at most 500 mm: a person's torso and
+// less than 300 mm apart, spanning at most 700 mm: a person's torso and
 // legs) whose pixels touch all four sides of the box, as the target's do,
 // where an occluder in front usually does not and the wall behind comes
-// later (a person can fill only 15 % of their box, the wall more).
-// FitTargetDepth's choice when no surface touches all four. The Gaussian
-// is refined around the surface's biggest mode (the tracker's choice: a
-// tighter model), or with whole_surface spans all of it (the Depth dock's:
-// a walking person's torso and legs are one target).
+// later (a person can fill only 15 % of their box, the wall more). When
+// none touches four, one touching three (a depth shadow down one side, an
+// arm swung back): FitTargetDepth's choice if it is one of them (an
+// occluder over a whole side touches three too), else the nearest; with
+// none, FitTargetDepth's choice. The Gaussian is refined around the
+// surface's biggest mode (a tighter model), or with whole_surface spans all
+// of it (the Depth dock's and Correct's: a walking person's torso and legs
+// are one target).
 DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
                                     const Box& box,
                                     const DepthModelOptions& options = {},
@@ -147,6 +150,9 @@ Box RecentreOnDepth(const cv::Mat& depth,
 // agreeing pixels, then the same for the rows within those columns. The
 // projections keep out what merely touches the target at its depth (the
 // floor under a person's feet adds a few full rows but only short columns).
+// With skip_planes, pixels are left out on rows whose two ends lie on one
+// plane at their depth, and on the ground: depth falling steadily down the
+// image (a floor, a table top) connected to the grown box's sides or bottom.
 // None when fewer than min_agreement of the box's pixels agree. Also the
 // annotator's "tighten" helper.
 MaybeBox TightenToDepth(const cv::Mat& depth,
