@@ -148,7 +148,7 @@ class BaselineTracker : public Tracker {
   // A box: a new positive of the SVM, with hard negatives around it (a
   // fresh SVM when the target's shape changed by more than
   // max_correction_aspect_change), and the target's depth refitted as the
-  // depth that touches all four sides of the drawn box
+  // whole surface that touches the drawn box's sides
   // (FitVisibleTargetDepth: the box around a person holds more wall than
   // person, and the box around a half-hidden animal its occluder); while
   // occluded, a box under recover_min_area of the target's area only
@@ -198,7 +198,7 @@ class BaselineTracker : public Tracker {
   double reference_depth_mm_ = 0.0;
   int occluded_frames_ = 0;
   double extent_sigma_mm_ = 0.0;  // the target's depth spread at Init / Correct
-  double min_agreement_ = 0.2;  // see BaselineOptions::min_agreement_share
+  double min_agreement_ = 0.0;  // set by StartFrom; see BaselineOptions::min_agreement_share
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
   int updates_ = 0;

@@ -102,21 +102,19 @@ cv::Mat GroundCells(const cv::Mat& depth, const BoxGrid& grid) {
   cv::Mat labels;
   const int n = cv::connectedComponents(falling, labels, 8, CV_32S);
   std::vector<uint8_t> grounded(static_cast<size_t>(n), 0);
-  for (int cy = 0; cy < ny; ++cy) {
-    for (int cx = 0; cx < nx; ++cx) {
-      if (cx == 0 || cx == nx - 1 || cy == ny - 1) {
-        grounded[static_cast<size_t>(labels.at<int>(cy, cx))] = 1;
-      }
-    }
-  }
+  const auto mark = [&](int cx, int cy) {
+    grounded[static_cast<size_t>(labels.at<int>(cy, cx))] = 1;
+  };
+  for (int cy = 0; cy < ny; ++cy) mark(0, cy), mark(nx - 1, cy);
+  for (int cx = 0; cx < nx; ++cx) mark(cx, ny - 1);
   grounded[0] = 0;  // not falling
-  cv::Mat ground(ny, nx, CV_8UC1);
+  // `falling` becomes the answer, cell by cell.
   for (int cy = 0; cy < ny; ++cy) {
     for (int cx = 0; cx < nx; ++cx) {
-      ground.at<uint8_t>(cy, cx) = grounded[static_cast<size_t>(labels.at<int>(cy, cx))];
+      falling.at<uint8_t>(cy, cx) = grounded[static_cast<size_t>(labels.at<int>(cy, cx))];
     }
   }
-  return ground;
+  return falling;
 }
 
 // FitVisibleTargetDepth: the edge strips are this fraction of the box; a

@@ -28,6 +28,18 @@ void AddNoise(cv::Mat& depth, double sigma, uint64_t seed) {
   }
 }
 
+// A 40 x 100 target at 2000 mm standing on a floor that recedes 20 mm a
+// row upwards from the target's feet (kFeet), in front of a wall at 5000 mm.
+const cv::Rect kStanding(140, 80, 40, 100);
+constexpr int kFeet = 180;  // kStanding's bottom
+
+cv::Mat StandingOnAFloor() {
+  cv::Mat depth = Flat(5000);
+  for (int y = 120; y < kHeight; ++y) depth.row(y).setTo(2000 + 20 * (kFeet - y));
+  depth(kStanding).setTo(2000);
+  return depth;
+}
+
 TEST(DepthModelTest, FitsTheTargetsGaussianAndIgnoresTheBackground) {
   cv::Mat depth = Flat(4000);
   depth(cv::Rect(100, 60, 70, 100)).setTo(2000);
@@ -105,18 +117,8 @@ TEST(DepthModelTest, FitNearFollowsTheTargetNotTheOccluder) {
 }
 
 TEST(DepthModelTest, TightenFindsTheTargetAndKeepsTheFloorOut) {
-  // A 40 x 100 target at 2000 mm standing on a floor whose depth grows by
-  // 20 mm a row upwards (away from the camera), in front of a far wall.
-  cv::Mat depth = Flat(5000);
-  const cv::Rect target(140, 80, 40, 100);
-  for (int y = target.y + target.height; y < kHeight; ++y) {
-    const int d = 2000 - 20 * (y - (target.y + target.height));
-    depth.row(y).setTo(d);
-  }
-  for (int y = 120; y < target.y + target.height; ++y) {
-    depth.row(y).setTo(2000 + 20 * (target.y + target.height - y));
-  }
-  depth(target).setTo(2000);
+  cv::Mat depth = StandingOnAFloor();
+  const cv::Rect& target = kStanding;
   AddNoise(depth, 8.0, 5);
   const Box loose{130, 70, 70, 120};  // the target is in its left part
   const DepthGaussian g = FitTargetDepth(depth, Box{145, 90, 30, 80});
@@ -141,11 +143,9 @@ TEST(DepthModelTest, TightenFindsTheTargetAndKeepsTheFloorOut) {
 TEST(DepthModelTest, TightenSkipsTheFloorRowsEvenAtALowFill) {
   // The tracker's fill (0.05, to keep a person's arms): without skipping
   // the floor, its band at the feet's depth puts every column on.
-  cv::Mat depth = Flat(5000);
-  const cv::Rect target(140, 80, 40, 100);
-  const int bottom = target.y + target.height;
-  for (int y = 120; y < kHeight; ++y) depth.row(y).setTo(2000 + 20 * (bottom - y));
-  depth(target).setTo(2000);
+  cv::Mat depth = StandingOnAFloor();
+  const cv::Rect& target = kStanding;
+  const int bottom = kFeet;
   AddNoise(depth, 8.0, 6);
   const Box tracked{135, 75, 50, 110};
   const DepthGaussian g = FitTargetDepth(depth, Box{145, 90, 30, 80});
@@ -197,15 +197,12 @@ TEST(DepthModelTest, TheVisibleTargetTouchesAllFourSidesOfItsBox) {
 }
 
 TEST(DepthModelTest, TightenKeepsTheGroundOutBesideAnOccluder) {
-  // A target at 2000 mm on a floor that recedes 20 mm a row upwards; a crate
-  // at 1200 mm stands on the floor at the right end of the grown box, so no
+  // The standing target; a crate at 1200 mm stands on the floor at the right end of the grown box, so no
   // floor row has the same depth at both ends. The target's Gaussian is
   // wide (a whole surface), so the floor near the feet agrees with it.
-  cv::Mat depth = Flat(5000);
-  const cv::Rect target(140, 80, 40, 100);
-  const int bottom = target.y + target.height;
-  for (int y = 120; y < kHeight; ++y) depth.row(y).setTo(2000 + 20 * (bottom - y));
-  depth(target).setTo(2000);
+  cv::Mat depth = StandingOnAFloor();
+  const cv::Rect& target = kStanding;
+  const int bottom = kFeet;
   depth(cv::Rect(186, 150, 70, 90)).setTo(1200);  // the crate, to the image's bottom
   AddNoise(depth, 8.0, 9);
   const Box tracked{135, 75, 50, 110};
