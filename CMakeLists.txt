@@ -36,7 +36,7 @@ if(RGBD_SANITIZE)
   set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
 endif()
 
-# Headers are included by project path ("tracking/box.h").
+# Headers are included by project path ("tracking/core/box.h").
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(tracking)

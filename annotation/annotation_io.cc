@@ -10,9 +10,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "tracking/data_error.h"
-#include "tracking/logging.h"
-#include "tracking/text_io.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/logging.h"
+#include "tracking/core/text_io.h"
 
 namespace rgbd::annotation {
 namespace {

@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "annotation/annotation_io.h"
-#include "tracking/data_error.h"
-#include "tracking/text_io.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/text_io.h"
 
 namespace rgbd::annotation {
 namespace {

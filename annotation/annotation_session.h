@@ -11,7 +11,7 @@
 #include "annotation/annotation_track.h"
 #include "annotation/journal.h"
 #include "annotation/review.h"
-#include "tracking/ptb_format.h"
+#include "tracking/io/ptb_format.h"
 
 namespace rgbd::annotation {
 

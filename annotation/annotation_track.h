@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tracking/box.h"
+#include "tracking/core/box.h"
 
 namespace rgbd::annotation {
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "annotation/annotation_session.h"
-#include "tracking/data_error.h"
+#include "tracking/core/data_error.h"
 
 namespace rgbd::annotation {
 namespace {

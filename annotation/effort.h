@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "tracking/box.h"
-#include "tracking/progress.h"
-#include "tracking/sequence.h"
-#include "tracking/tracker.h"
+#include "tracking/core/box.h"
+#include "tracking/core/progress.h"
+#include "tracking/io/sequence.h"
+#include "tracking/trackers/tracker.h"
 
 namespace rgbd::annotation {
 

@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "annotation/annotation_io.h"
-#include "tracking/data_error.h"
-#include "tracking/logging.h"
-#include "tracking/ptb_format.h"
-#include "tracking/text_io.h"
-#include "tracking/vot_format.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/logging.h"
+#include "tracking/core/text_io.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/io/vot_format.h"
 
 namespace rgbd::annotation {
 namespace {

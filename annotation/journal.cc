@@ -14,9 +14,9 @@
 #include <unistd.h>
 
 #include "annotation/annotation_io.h"
-#include "tracking/data_error.h"
-#include "tracking/logging.h"
-#include "tracking/text_io.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/logging.h"
+#include "tracking/core/text_io.h"
 
 namespace rgbd::annotation {
 namespace {

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "tracking/box.h"
-#include "tracking/depth_model.h"
+#include "tracking/core/box.h"
+#include "tracking/trackers/depth_model.h"
 
 namespace rgbd::annotation {
 namespace {

@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "annotation/annotation_track.h"
-#include "tracking/progress.h"
+#include "tracking/core/progress.h"
 
 namespace rgbd::annotation {
 

@@ -12,9 +12,9 @@
 #include "annotation/effort.h"
 #include "app/command.h"
 #include "app/progress_bar.h"
-#include "tracking/dataset.h"
-#include "tracking/sequence.h"
-#include "tracking/tracker.h"
+#include "tracking/io/dataset.h"
+#include "tracking/io/sequence.h"
+#include "tracking/trackers/tracker.h"
 
 namespace rgbd::app {
 namespace {

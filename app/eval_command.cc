@@ -11,8 +11,8 @@
 
 #include "app/command.h"
 #include "app/progress_bar.h"
-#include "tracking/eval_job.h"
-#include "tracking/text_io.h"
+#include "tracking/core/text_io.h"
+#include "tracking/eval/eval_job.h"
 
 #ifdef RGBD_WITH_GUI
 #include <QApplication>

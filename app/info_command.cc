@@ -9,8 +9,8 @@
 
 #include "app/command.h"
 #include "app/progress_bar.h"
-#include "tracking/frame_loader.h"
-#include "tracking/sequence_info.h"
+#include "tracking/io/frame_loader.h"
+#include "tracking/io/sequence_info.h"
 
 namespace rgbd::app {
 namespace {

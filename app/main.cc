@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "app/command.h"
-#include "tracking/data_error.h"
+#include "tracking/core/data_error.h"
 
 int main(int argc, char** argv) {
   // OpenCV's own loops run on one thread: DIS optical flow splits its patch

@@ -9,7 +9,7 @@
 
 #include "app/command.h"
 #include "app/progress_bar.h"
-#include "tracking/synth_suite.h"
+#include "tracking/synth/synth_suite.h"
 
 namespace rgbd::app {
 namespace {

@@ -12,8 +12,8 @@
 
 #include "app/command.h"
 #include "app/progress_bar.h"
-#include "tracking/track_job.h"
-#include "tracking/tracker.h"
+#include "tracking/trackers/track_job.h"
+#include "tracking/trackers/tracker.h"
 
 namespace rgbd::app {
 namespace {

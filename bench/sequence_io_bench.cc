@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <thread>
 
-#include "tracking/frame_loader.h"
-#include "tracking/sequence.h"
-#include "tracking/synth_scene.h"
-#include "tracking/synth_suite.h"
+#include "tracking/io/frame_loader.h"
+#include "tracking/io/sequence.h"
+#include "tracking/synth/synth_scene.h"
+#include "tracking/synth/synth_suite.h"
 
 namespace rgbd::tracking {
 namespace {

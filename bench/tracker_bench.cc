@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "tracking/synth_suite.h"
-#include "tracking/tracker.h"
+#include "tracking/synth/synth_suite.h"
+#include "tracking/trackers/tracker.h"
 
 namespace rgbd::tracking {
 namespace {

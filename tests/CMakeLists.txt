@@ -13,3 +13,7 @@ add_subdirectory(app)
 if(RGBD_BUILD_GUI)
   add_subdirectory(ui)
 endif()
+
+# The include lines follow the layering of DESIGN.md section 1.
+add_test(NAME layering_test
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)

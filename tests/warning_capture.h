@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "tracking/logging.h"
+#include "tracking/core/logging.h"
 
 namespace rgbd::test {
 

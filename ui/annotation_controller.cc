@@ -11,8 +11,8 @@
 #include "annotation/annotation_io.h"
 #include "annotation/journal.h"
 #include "annotation/timeline.h"
-#include "tracking/logging.h"
-#include "tracking/sequence.h"
+#include "tracking/core/logging.h"
+#include "tracking/io/sequence.h"
 #include "ui/job_runner.h"
 #include "ui/sequence_controller.h"
 

@@ -9,8 +9,8 @@
 
 #include "annotation/annotation_session.h"
 #include "annotation/export.h"
-#include "tracking/box.h"
-#include "tracking/tracker.h"
+#include "tracking/core/box.h"
+#include "tracking/trackers/tracker.h"
 
 namespace rgbd::ui {
 

@@ -6,9 +6,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "tracking/box.h"
-#include "tracking/depth_model.h"
-#include "tracking/rgbd_frame.h"
+#include "tracking/core/box.h"
+#include "tracking/core/rgbd_frame.h"
+#include "tracking/trackers/depth_model.h"
 
 namespace QtCharts {
 class QAreaSeries;
@@ -21,7 +21,7 @@ class QValueAxis;
 namespace rgbd::ui {
 
 // What the depth panel shows for one box, computed with the tracker's own
-// depth model (tracking/depth_model.h); no Qt, so tests need no widgets.
+// depth model (tracking/trackers/depth_model.h); no Qt, so tests need no widgets.
 struct DepthPanelData {
   bool has_box = false;
   tracking::DepthHistogram histogram;  // empty counts: no depth in the box

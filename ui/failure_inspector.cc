@@ -21,10 +21,10 @@
 #include <memory>
 #include <optional>
 
-#include "tracking/logging.h"
-#include "tracking/sequence.h"
-#include "tracking/track_job.h"
-#include "tracking/tracker.h"
+#include "tracking/core/logging.h"
+#include "tracking/io/sequence.h"
+#include "tracking/trackers/track_job.h"
+#include "tracking/trackers/tracker.h"
 #include "ui/failure_plot.h"
 #include "ui/job_runner.h"
 #include "ui/results_model.h"

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "tracking/evaluation.h"
-#include "tracking/failure_spans.h"
+#include "tracking/eval/evaluation.h"
+#include "tracking/eval/failure_spans.h"
 #include "ui/frame_view.h"
 
 class QAction;

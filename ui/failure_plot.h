@@ -3,7 +3,7 @@
 #include <QColor>
 #include <QWidget>
 
-#include "tracking/evaluation.h"
+#include "tracking/eval/evaluation.h"
 
 namespace rgbd::ui {
 

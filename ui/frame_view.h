@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "tracking/box.h"
-#include "tracking/depth_colormap.h"
-#include "tracking/rgbd_frame.h"
+#include "tracking/core/box.h"
+#include "tracking/core/depth_colormap.h"
+#include "tracking/core/rgbd_frame.h"
 
 namespace rgbd::ui {
 

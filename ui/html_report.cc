@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "tracking/data_error.h"
-#include "tracking/text_io.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/text_io.h"
 #include "ui/report_charts.h"
 
 namespace rgbd::ui {

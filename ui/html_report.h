@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "tracking/eval_job.h"
+#include "tracking/eval/eval_job.h"
 
 namespace rgbd::ui {
 

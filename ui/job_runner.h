@@ -7,7 +7,7 @@
 #include <functional>
 #include <memory>
 
-#include "tracking/progress.h"
+#include "tracking/core/progress.h"
 
 namespace rgbd::ui {
 

@@ -16,7 +16,7 @@
 #include <functional>
 #include <map>
 
-#include "tracking/logging.h"
+#include "tracking/core/logging.h"
 
 namespace rgbd::ui {
 namespace {

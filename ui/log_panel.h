@@ -2,7 +2,7 @@
 
 #include <QPlainTextEdit>
 
-#include "tracking/logging.h"
+#include "tracking/core/logging.h"
 
 namespace rgbd::ui {
 

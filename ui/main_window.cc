@@ -25,9 +25,9 @@
 
 #include "annotation/annotation_io.h"
 #include "annotation/export.h"
-#include "tracking/depth_model.h"
-#include "tracking/logging.h"
-#include "tracking/synth_suite.h"
+#include "tracking/core/logging.h"
+#include "tracking/synth/synth_suite.h"
+#include "tracking/trackers/depth_model.h"
 #include "ui/annotation_controller.h"
 #include "ui/depth_histogram_panel.h"
 #include "ui/failure_inspector.h"

@@ -6,10 +6,10 @@
 #include <memory>
 #include <optional>
 
-#include "tracking/box.h"
-#include "tracking/depth_model.h"
-#include "tracking/point_cloud.h"
-#include "tracking/rgbd_frame.h"
+#include "tracking/core/box.h"
+#include "tracking/core/rgbd_frame.h"
+#include "tracking/trackers/depth_model.h"
+#include "tracking/trackers/point_cloud.h"
 
 class QCheckBox;
 class QLabel;

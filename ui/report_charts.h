@@ -4,7 +4,7 @@
 #include <QString>
 #include <memory>
 
-#include "tracking/eval_job.h"
+#include "tracking/eval/eval_job.h"
 
 namespace QtCharts {
 class QChart;

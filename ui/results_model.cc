@@ -6,7 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
-#include "tracking/dataset.h"
+#include "tracking/io/dataset.h"
 
 namespace rgbd::ui {
 

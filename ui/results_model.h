@@ -6,10 +6,10 @@
 #include <QStringList>
 #include <vector>
 
-#include "tracking/box.h"
-#include "tracking/evaluation.h"
-#include "tracking/failure_spans.h"
-#include "tracking/ptb_format.h"
+#include "tracking/core/box.h"
+#include "tracking/eval/evaluation.h"
+#include "tracking/eval/failure_spans.h"
+#include "tracking/io/ptb_format.h"
 
 namespace rgbd::ui {
 

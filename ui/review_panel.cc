@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "annotation/annotation_session.h"
-#include "tracking/logging.h"
-#include "tracking/sequence.h"
+#include "tracking/core/logging.h"
+#include "tracking/io/sequence.h"
 #include "ui/annotation_controller.h"
 #include "ui/job_runner.h"
 #include "ui/sequence_controller.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <exception>
 
-#include "tracking/logging.h"
+#include "tracking/core/logging.h"
 
 namespace rgbd::ui {
 

@@ -5,8 +5,8 @@
 #include <QTimer>
 #include <memory>
 
-#include "tracking/rgbd_frame.h"
-#include "tracking/sequence.h"
+#include "tracking/core/rgbd_frame.h"
+#include "tracking/io/sequence.h"
 
 namespace rgbd::ui {
 

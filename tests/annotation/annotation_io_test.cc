@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
-#include "tracking/data_error.h"
+#include "tracking/core/data_error.h"
 
 namespace rgbd::annotation {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "annotation/annotation_io.h"
 #include "tests/test_support.h"
-#include "tracking/data_error.h"
+#include "tracking/core/data_error.h"
 
 namespace rgbd::annotation {
 namespace {

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
-#include "tracking/data_error.h"
-#include "tracking/dataset.h"
-#include "tracking/synth_scene.h"
-#include "tracking/synth_suite.h"
+#include "tracking/core/data_error.h"
+#include "tracking/io/dataset.h"
+#include "tracking/synth/synth_scene.h"
+#include "tracking/synth/synth_suite.h"
 
 namespace rgbd::annotation {
 namespace {

@@ -9,8 +9,8 @@
 
 #include "tests/test_support.h"
 #include "tests/warning_capture.h"
-#include "tracking/data_error.h"
-#include "tracking/ptb_format.h"
+#include "tracking/core/data_error.h"
+#include "tracking/io/ptb_format.h"
 
 namespace rgbd::annotation {
 namespace {

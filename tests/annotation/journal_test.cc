@@ -13,7 +13,7 @@
 #include "annotation/annotation_session.h"
 #include "tests/test_support.h"
 #include "tests/warning_capture.h"
-#include "tracking/data_error.h"
+#include "tracking/core/data_error.h"
 
 namespace rgbd::annotation {
 namespace {

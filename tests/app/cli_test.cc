@@ -9,8 +9,8 @@
 
 #include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
-#include "tracking/ptb_format.h"
-#include "tracking/sequence.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/io/sequence.h"
 
 namespace rgbd {
 namespace {

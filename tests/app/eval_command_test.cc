@@ -11,7 +11,7 @@
 
 #include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
-#include "tracking/ptb_format.h"
+#include "tracking/io/ptb_format.h"
 
 namespace rgbd {
 namespace {

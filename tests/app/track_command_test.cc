@@ -14,9 +14,9 @@
 
 #include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
-#include "tracking/dataset.h"
-#include "tracking/ptb_format.h"
-#include "tracking/synth_scene.h"
+#include "tracking/io/dataset.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/synth/synth_scene.h"
 
 namespace rgbd {
 namespace {

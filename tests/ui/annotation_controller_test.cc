@@ -20,7 +20,7 @@
 #include "annotation/journal.h"
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
-#include "tracking/tracker.h"
+#include "tracking/trackers/tracker.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/key_map.h"

@@ -14,7 +14,7 @@
 
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
-#include "tracking/ptb_format.h"
+#include "tracking/io/ptb_format.h"
 #include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
 #include "ui/main_window.h"

@@ -10,7 +10,7 @@
 
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
-#include "tracking/ptb_format.h"
+#include "tracking/io/ptb_format.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/key_map.h"

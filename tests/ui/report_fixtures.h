@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "tracking/dataset.h"
-#include "tracking/eval_job.h"
-#include "tracking/ptb_format.h"
+#include "tracking/eval/eval_job.h"
+#include "tracking/io/dataset.h"
+#include "tracking/io/ptb_format.h"
 
 namespace rgbd::test {
 

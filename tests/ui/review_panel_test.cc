@@ -21,7 +21,7 @@
 #include "annotation/annotation_io.h"
 #include "annotation/annotation_session.h"
 #include "tests/test_support.h"
-#include "tracking/vot_format.h"
+#include "tracking/io/vot_format.h"
 #include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tracking/ptb_format.h"
+#include "tracking/io/ptb_format.h"
 
 namespace rgbd::test {
 

@@ -1,0 +1,201 @@
+#include "tracking/core/text_io.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_support.h"
+#include "tracking/core/data_error.h"
+
+namespace rgbd::tracking {
+namespace {
+
+using ::rgbd::test::ReadFile;
+using ::rgbd::test::TempDir;
+using ::rgbd::test::WriteFile;
+
+// Runs `fn`, which must throw DataError, and returns its message.
+template <typename Fn>
+std::string DataErrorOf(Fn fn) {
+  try {
+    fn();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no DataError";
+  return "";
+}
+
+TEST(TextIoTest, ReadLinesStripsTerminatorsAndByteOrderMark) {
+  TempDir dir;
+  WriteFile(dir / "a.txt", "\xEF\xBB\xBFone\r\ntwo\n\nthree");
+  const std::vector<std::string> lines = ReadLines(dir / "a.txt");
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "one");
+  EXPECT_EQ(lines[1], "two");
+  EXPECT_EQ(lines[2], "");
+  EXPECT_EQ(lines[3], "three");
+  // A final newline does not add an empty line.
+  WriteFile(dir / "b.txt", "x\n");
+  EXPECT_EQ(ReadLines(dir / "b.txt").size(), 1u);
+  WriteFile(dir / "c.txt", "");
+  EXPECT_TRUE(ReadLines(dir / "c.txt").empty());
+}
+
+TEST(TextIoTest, ReadLinesOfMissingFileNamesIt) {
+  TempDir dir;
+  const std::string message = DataErrorOf([&] { ReadLines(dir / "absent.txt"); });
+  EXPECT_NE(message.find("absent.txt"), std::string::npos) << message;
+  EXPECT_NE(message.find("not found"), std::string::npos) << message;
+  std::filesystem::create_directories(dir / "folder.txt");
+  const std::string folder = DataErrorOf([&] { ReadLines(dir / "folder.txt"); });
+  EXPECT_NE(folder.find("folder.txt: is a folder"), std::string::npos) << folder;
+}
+
+TEST(TextIoTest, FrameLinesDropTrailingBlanksButRefuseInnerOnes) {
+  TempDir dir;
+  WriteFile(dir / "gt.txt", "1,2,3,4\n5,6,7,8\n\n  \n");
+  EXPECT_EQ(ReadFrameLines(dir / "gt.txt").size(), 2u);
+  WriteFile(dir / "bad.txt", "1,2,3,4\n\n5,6,7,8\n");
+  const std::string message = DataErrorOf([&] { ReadFrameLines(dir / "bad.txt"); });
+  EXPECT_NE(message.find("bad.txt:2:"), std::string::npos) << message;
+}
+
+TEST(TextIoTest, DataLinesSkipCommentsAndBlanksAndKeepLineNumbers) {
+  TempDir dir;
+  WriteFile(dir / "list.txt", "# header\n\n  1 a.png  \n# more\n2 b.png\n");
+  const std::vector<NumberedLine> lines = ReadDataLines(dir / "list.txt");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].number, 3);
+  EXPECT_EQ(lines[0].text, "1 a.png");
+  EXPECT_EQ(lines[1].number, 5);
+  EXPECT_EQ(lines[1].text, "2 b.png");
+}
+
+TEST(TextIoTest, ToLowerChangesAsciiLettersOnly) {
+  EXPECT_EQ(ToLower("RGBDOcc.JSON"), "rgbdocc.json");
+  EXPECT_EQ(ToLower("x-1_Y \xC3\x84"), "x-1_y \xC3\x84");
+}
+
+TEST(TextIoTest, SplitFields) {
+  EXPECT_EQ(SplitFields(" 1, 2 ,3 ", ','), (std::vector<std::string>{"1", "2", "3"}));
+  EXPECT_EQ(SplitFields("1,,3", ','), (std::vector<std::string>{"1", "", "3"}));
+  EXPECT_EQ(SplitFields("a \t b   c", ' '), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_TRUE(SplitFields("   ", ',').empty());
+  EXPECT_EQ(Trim("\t x y \r"), "x y");
+}
+
+TEST(TextIoTest, ParseNumberAcceptsNumbersAndNaN) {
+  const std::filesystem::path file = "f.txt";
+  EXPECT_DOUBLE_EQ(ParseNumber("12", file, 1, "x"), 12.0);
+  EXPECT_DOUBLE_EQ(ParseNumber("-3.25", file, 1, "x"), -3.25);
+  EXPECT_DOUBLE_EQ(ParseNumber("+7", file, 1, "x"), 7.0);
+  EXPECT_DOUBLE_EQ(ParseNumber("1e3", file, 1, "x"), 1000.0);
+  EXPECT_TRUE(std::isnan(ParseNumber("NaN", file, 1, "x")));
+  EXPECT_TRUE(std::isnan(ParseNumber("nan", file, 1, "x")));
+}
+
+TEST(TextIoTest, ParseNumberRefusesTextNamingFileLineAndField) {
+  const std::filesystem::path file = "dir/gt.txt";
+  for (const char* bad : {"abc", "", "1.5x", "inf", "1,5", "0x10"}) {
+    const std::string message = DataErrorOf([&] { ParseNumber(bad, file, 7, "w"); });
+    EXPECT_NE(message.find("dir/gt.txt:7:"), std::string::npos) << bad << ": " << message;
+    EXPECT_NE(message.find("w is not a number"), std::string::npos) << message;
+  }
+}
+
+TEST(TextIoTest, ParseNumberRowSplitsAtCommasOrWhitespace) {
+  const std::filesystem::path file = "r.txt";
+  EXPECT_EQ(ParseNumberRow("1,2,3,4", file, 1, 4, 4), (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(ParseNumberRow("1\t2 3  4", file, 1, 4, 4),
+            (std::vector<double>{1, 2, 3, 4}));
+  const std::string count = DataErrorOf([&] {
+    ParseNumberRow("1,2,3", file, 4, 4, 5, {"x", "y", "w", "h"});
+  });
+  EXPECT_NE(count.find("r.txt:4:"), std::string::npos) << count;
+  EXPECT_NE(count.find("expected 4 to 5 fields, found 3"), std::string::npos) << count;
+  const std::string field = DataErrorOf([&] {
+    ParseNumberRow("1,2,x,4", file, 9, 4, 4, {"x", "y", "w", "h"});
+  });
+  EXPECT_NE(field.find("r.txt:9: w is not a number"), std::string::npos) << field;
+}
+
+TEST(TextIoTest, BoxFromXywh) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double box[4] = {1, 2, 3, 4};
+  EXPECT_EQ(BoxFromXywh(box, "g.txt", 1), MaybeBox(Box{1, 2, 3, 4}));
+  const double none[4] = {nan, nan, nan, nan};
+  EXPECT_FALSE(BoxFromXywh(none, "g.txt", 1).has_value());
+  const double mixed[4] = {1, nan, 3, 4};
+  const std::string message = DataErrorOf([&] { BoxFromXywh(mixed, "g.txt", 3); });
+  EXPECT_NE(message.find("g.txt:3:"), std::string::npos) << message;
+}
+
+TEST(TextIoTest, FormatNumberIsShortAndRoundTrips) {
+  EXPECT_EQ(FormatNumber(178), "178");
+  EXPECT_EQ(FormatNumber(-3), "-3");
+  EXPECT_EQ(FormatNumber(0.5), "0.5");
+  EXPECT_EQ(FormatNumber(std::nan("")), "NaN");
+  const double tricky = 0.1 + 0.2;
+  EXPECT_EQ(ParseNumber(FormatNumber(tricky), "f", 1, "x"), tricky);
+  EXPECT_EQ(JoinNumbers({1, 2.5, std::nan("")}), "1,2.5,NaN");
+}
+
+TEST(TextIoTest, RequireFiniteBoxRefusesNaNAndInfinity) {
+  EXPECT_NO_THROW(RequireFiniteBox(Box{1, 2, 3, 4}, "W"));
+  EXPECT_THROW(RequireFiniteBox(Box{std::nan(""), 2, 3, 4}, "W"), std::invalid_argument);
+  EXPECT_THROW(
+      RequireFiniteBox(Box{1, 2, 3, std::numeric_limits<double>::infinity()}, "W"),
+      std::invalid_argument);
+}
+
+TEST(TextIoTest, WriteFileAtomicallyReplacesAndLeavesNoTemporaryFile) {
+  TempDir dir;
+  WriteFileAtomically(dir / "out.txt", "first\n");
+  WriteFileAtomically(dir / "out.txt", "second\n");
+  EXPECT_EQ(ReadFile(dir / "out.txt"), "second\n");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+}
+
+TEST(TextIoTest, WriteFileAtomicallyIntoMissingFolderThrowsAndKeepsNothing) {
+  TempDir dir;
+  const std::string message =
+      DataErrorOf([&] { WriteFileAtomically(dir / "no" / "out.txt", "x"); });
+  EXPECT_NE(message.find("out.txt"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+}
+
+TEST(TextIoTest, WriteFileAtomicallyKeepsTheOldFileWhenTheRenameFails) {
+  TempDir dir;
+  // A folder where the file should go makes the rename fail.
+  std::filesystem::create_directories(dir / "taken" / "child");
+  const std::string message =
+      DataErrorOf([&] { WriteFileAtomically(dir / "taken", "x"); });
+  EXPECT_NE(message.find("taken"), std::string::npos) << message;
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "taken" / "child"));
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1) << "the temporary file was left behind";
+}
+
+TEST(TextIoTest, IsFileAndIsFolder) {
+  TempDir dir;
+  WriteFile(dir / "f", "x");
+  EXPECT_TRUE(IsFile(dir / "f"));
+  EXPECT_FALSE(IsFolder(dir / "f"));
+  EXPECT_TRUE(IsFolder(dir.path()));
+  EXPECT_FALSE(IsFile(dir.path()));
+  EXPECT_FALSE(IsFile(dir / "absent"));
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

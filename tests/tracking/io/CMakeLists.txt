@@ -1,0 +1,15 @@
+# One test binary per source file of tracking/io/.
+foreach(name
+    dataset
+    depth_codec
+    frame_cache
+    frame_loader
+    ptb_format
+    sequence
+    sequence_info
+    tum_format
+    vot_format
+  )
+  rgbd_test(NAME tracking_io_${name}_test SOURCES ${name}_test.cc
+            LIBS rgbd_tracking_io opencv_imgcodecs nlohmann_json::nlohmann_json)
+endforeach()

@@ -1,0 +1,293 @@
+// Dataset folders, manifests (JSON and CSV), ground truth without frames,
+// target speed, and results files with confidences.
+#include "tests/warning_capture.h"
+#include "tracking/io/dataset.h"
+
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_support.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/logging.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/io/vot_format.h"
+
+namespace rgbd::tracking {
+namespace {
+
+namespace fs = std::filesystem;
+
+using test::WarningCapture;
+
+// Runs `f`, expecting a DataError whose file ends with `file` (and whose
+// line is `line` when given).
+template <typename F>
+void ExpectDataError(F f, const std::string& file, int line = -1) {
+  try {
+    f();
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    const std::string got = e.file();
+    EXPECT_GE(got.size(), file.size()) << e.what();
+    if (got.size() >= file.size()) {
+      EXPECT_EQ(got.substr(got.size() - file.size()), file) << e.what();
+    }
+    if (line >= 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
+  }
+}
+
+// A sequence folder holding only a PTB ground truth.
+void MakePtbSequence(const fs::path& dir, const std::vector<MaybeBox>& truth) {
+  fs::create_directories(dir);
+  WritePtbGroundTruth(dir / (dir.filename().string() + ".txt"), truth);
+}
+
+TEST(DatasetTest, ReadsAJsonManifestAndNormalisesItsWords) {
+  test::TempDir dir;
+  test::WriteFile(dir / "m.json", R"({"sequences": [
+      {"name": "bear", "categories": ["Animal", "large", "No-Occlusion", "active", "large"]},
+      {"name": "face", "categories": ["rigid", "occlusion", "wobbly"]},
+      {"name": "bare"}]})");
+  WarningCapture capture;
+  const std::vector<ManifestEntry> entries = ReadManifest(dir / "m.json");
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_EQ(entries[0].name, "bear");
+  EXPECT_EQ(entries[0].categories,
+            (std::vector<std::string>{"animal", "large", "no_occlusion", "active"}));
+  // An unknown word is kept, with one warning naming the file and the word.
+  EXPECT_EQ(entries[1].categories,
+            (std::vector<std::string>{"rigid", "occlusion", "wobbly"}));
+  const auto warnings = capture.Warnings();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("m.json"), std::string::npos);
+  EXPECT_NE(warnings[0].find("wobbly"), std::string::npos);
+  EXPECT_TRUE(entries[2].categories.empty());
+}
+
+TEST(DatasetTest, RejectsBadJsonManifests) {
+  test::TempDir dir;
+  test::WriteFile(dir / "broken.json", "{\"sequences\": [");
+  ExpectDataError([&] { ReadManifest(dir / "broken.json"); }, "broken.json");
+  test::WriteFile(dir / "shape.json", R"({"seqs": []})");
+  ExpectDataError([&] { ReadManifest(dir / "shape.json"); }, "shape.json");
+  test::WriteFile(dir / "twice.json",
+                  R"({"sequences": [{"name": "a"}, {"name": "b"}, {"name": "a"}]})");
+  ExpectDataError([&] { ReadManifest(dir / "twice.json"); }, "twice.json");
+  test::WriteFile(dir / "words.json",
+                  R"({"sequences": [{"name": "a", "categories": "human"}]})");
+  ExpectDataError([&] { ReadManifest(dir / "words.json"); }, "words.json");
+}
+
+TEST(DatasetTest, ReadsACsvManifest) {
+  test::TempDir dir;
+  test::WriteFile(dir / "manifest.csv",
+                  "name,categories\n"
+                  "# the validation set\n"
+                  "bear_front,animal,large,slow,occlusion,active\n"
+                  "\n"
+                  "new_ex_occ4, human small fast ,occlusion;passive\n"
+                  "child\n");
+  const std::vector<ManifestEntry> entries = ReadManifest(dir / "manifest.csv");
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_EQ(entries[0].categories,
+            (std::vector<std::string>{"animal", "large", "slow", "occlusion", "active"}));
+  EXPECT_EQ(entries[1].name, "new_ex_occ4");
+  EXPECT_EQ(entries[1].categories,
+            (std::vector<std::string>{"human", "small", "fast", "occlusion", "passive"}));
+  EXPECT_EQ(entries[2].name, "child");
+  EXPECT_TRUE(entries[2].categories.empty());
+
+  test::WriteFile(dir / "bad.csv", "a,human\n,animal\n");
+  ExpectDataError([&] { ReadManifest(dir / "bad.csv"); }, "bad.csv", 2);
+}
+
+TEST(DatasetTest, WriteManifestRoundTripsInBothFormats) {
+  test::TempDir dir;
+  const std::vector<ManifestEntry> entries = {
+      {"a", {"human", "small", "fast", "occlusion", "active"}},
+      {"b", {}},
+      {"c", {"rigid"}}};
+  WriteManifest(dir / "manifest.json", entries);
+  EXPECT_EQ(ReadManifest(dir / "manifest.json"), entries);
+  EXPECT_NE(test::ReadFile(dir / "manifest.json").find("\"sequences\""),
+            std::string::npos);
+  WriteManifest(dir / "manifest.csv", entries);
+  EXPECT_EQ(ReadManifest(dir / "manifest.csv"), entries);
+  EXPECT_THROW(WriteManifest(dir / "x.json", {{"a", {}}, {"a", {}}}), DataError);
+}
+
+TEST(DatasetTest, ReadsADatasetFromItsManifest) {
+  test::TempDir dir;
+  MakePtbSequence(dir / "s1", {Box{0, 0, 10, 10}});
+  MakePtbSequence(dir / "s2", {Box{0, 0, 10, 10}});
+  WriteManifest(dir / "manifest.json", {{"s2", {"human"}}, {"s1", {"rigid", "fast"}}});
+  const Dataset dataset = ReadDataset(dir.path());
+  EXPECT_EQ(dataset.manifest, dir / "manifest.json");
+  ASSERT_EQ(dataset.sequences.size(), 2u);
+  // Manifest order, not folder order.
+  EXPECT_EQ(dataset.sequences[0].name, "s2");
+  EXPECT_EQ(dataset.sequences[0].dir, dir / "s2");
+  EXPECT_TRUE(dataset.sequences[1].HasCategory("fast"));
+  EXPECT_FALSE(dataset.sequences[1].speed.has_value());
+
+  // A listed sequence without a folder: the manifest is named.
+  WriteManifest(dir / "manifest.json", {{"s1", {}}, {"gone", {}}});
+  ExpectDataError([&] { ReadDataset(dir.path()); }, "manifest.json");
+  ExpectDataError([&] { ReadDataset(dir / "nothing"); }, "nothing");
+}
+
+TEST(DatasetTest, WithoutAManifestListsTheSequenceFolders) {
+  test::TempDir dir;
+  MakePtbSequence(dir / "zeta", {Box{0, 0, 10, 10}});
+  MakePtbSequence(dir / "alpha", {Box{0, 0, 10, 10}});
+  fs::create_directories(dir / "vot_seq");
+  WriteVotGroundTruth(dir / "vot_seq" / "groundtruth.txt", {Box{1, 2, 3, 4}});
+  fs::create_directories(dir / "not_a_sequence");
+  fs::create_directories(dir / ".hidden");
+  test::WriteFile(dir / "alpha" / "attributes.json",
+                  R"({"categories": ["human", "slow"]})");
+  const Dataset dataset = ReadDataset(dir.path());
+  EXPECT_TRUE(dataset.manifest.empty());
+  ASSERT_EQ(dataset.sequences.size(), 3u);
+  EXPECT_EQ(dataset.sequences[0].name, "alpha");
+  EXPECT_EQ(dataset.sequences[0].categories, (std::vector<std::string>{"human", "slow"}));
+  EXPECT_EQ(dataset.sequences[1].name, "vot_seq");
+  EXPECT_EQ(dataset.sequences[2].name, "zeta");
+
+  // VOT's list.txt names the sequences when there is no manifest.
+  test::WriteFile(dir / "list.txt", "zeta\nvot_seq\n");
+  const Dataset listed = ReadDataset(dir.path());
+  ASSERT_EQ(listed.sequences.size(), 2u);
+  EXPECT_EQ(listed.sequences[0].name, "zeta");
+
+  test::TempDir empty;
+  ExpectDataError([&] { ReadDataset(empty.path()); }, empty.path().filename().string());
+}
+
+TEST(DatasetTest, GroundTruthComesFromPtbOrVotFiles) {
+  test::TempDir dir;
+  MakePtbSequence(dir / "p", {Box{1, 2, 3, 4}, std::nullopt});
+  EXPECT_EQ(GroundTruthFile(dir / "p"), dir / "p" / "p.txt");
+  const std::vector<MaybeBox> ptb = ReadGroundTruth(dir / "p");
+  ASSERT_EQ(ptb.size(), 2u);
+  EXPECT_EQ(ptb[0], (MaybeBox{Box{1, 2, 3, 4}}));
+  EXPECT_FALSE(ptb[1].has_value());
+
+  fs::create_directories(dir / "v");
+  test::WriteFile(dir / "v" / "groundtruth.txt", "5,6,7,8\nnan,nan,nan,nan\n");
+  EXPECT_EQ(ReadGroundTruth(dir / "v").size(), 2u);
+
+  fs::create_directories(dir / "none");
+  ExpectDataError([&] { ReadGroundTruth(dir / "none"); }, "none");
+  // A malformed line is named by file and line.
+  test::WriteFile(dir / "p" / "p.txt", "1,2,3,4,1\n1,2,x,4,2\n");
+  ExpectDataError([&] { ReadGroundTruth(dir / "p"); }, "p.txt", 2);
+}
+
+TEST(DatasetTest, TargetSpeedIsTheLargestChangeBetweenVisibleFrames) {
+  // (0,0,10,10) -> (5,0,10,10): IoU 50/150, speed 2/3; the pair around the
+  // gap is skipped even though its boxes are far apart.
+  const std::vector<MaybeBox> truth = {Box{0, 0, 10, 10},
+                                       Box{0, 0, 10, 10},
+                                       Box{5, 0, 10, 10},
+                                       std::nullopt,
+                                       Box{300, 300, 10, 10}};
+  EXPECT_DOUBLE_EQ(*TargetSpeed(truth), 2.0 / 3.0);
+  EXPECT_EQ(*TargetSpeed({Box{0, 0, 10, 10}, Box{0, 0, 10, 10}}), 0.0);
+  EXPECT_FALSE(
+      TargetSpeed({Box{0, 0, 10, 10}, std::nullopt, Box{0, 0, 10, 10}}).has_value());
+  EXPECT_FALSE(TargetSpeed({}).has_value());
+}
+
+TEST(DatasetTest, TargetSpeedOfThePtbValidationSequences) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  // bear_front: the fastest change is frames 123 -> 124, (214,212,93,76) ->
+  // (205,225,105,36): intersection 93 x 36 = 3348, union 7068 + 3780 - 3348
+  // = 7500, speed 1 - 3348/7500 = 0.5536.
+  EXPECT_DOUBLE_EQ(*TargetSpeed(ReadGroundTruth(data / "ptb" / "bear_front")),
+                   1.0 - 3348.0 / 7500.0);
+  // new_ex_occ4: frames 27 -> 28, (384,238,43,236) -> (386,309,36,149):
+  // intersection 36 x 149 = 5364, union 10148 + 5364 - 5364 = 10148.
+  EXPECT_DOUBLE_EQ(*TargetSpeed(ReadGroundTruth(data / "ptb" / "new_ex_occ4")),
+                   1.0 - 5364.0 / 10148.0);
+}
+
+TEST(DatasetTest, DeriveSpeedReplacesTheManifestsSlowAndFast) {
+  test::TempDir dir;
+  MakePtbSequence(dir / "still", {Box{0, 0, 10, 10}, Box{0, 0, 10, 10}});
+  MakePtbSequence(dir / "moving", {Box{0, 0, 10, 10}, Box{5, 0, 10, 10}});
+  MakePtbSequence(dir / "blinking", {Box{0, 0, 10, 10}, std::nullopt});
+  WriteManifest(dir / "manifest.json",
+                {{"still", {"human", "fast"}},
+                 {"moving", {"slow", "occlusion"}},
+                 {"blinking", {"fast"}}});
+  DatasetOptions options;
+  options.derive_speed = true;
+  WarningCapture capture;
+  const Dataset dataset = ReadDataset(dir.path(), options);
+  EXPECT_EQ(dataset.sequences[0].categories, (std::vector<std::string>{"human", "slow"}));
+  EXPECT_EQ(*dataset.sequences[0].speed, 0.0);
+  EXPECT_EQ(dataset.sequences[1].categories,
+            (std::vector<std::string>{"occlusion", "fast"}));
+  EXPECT_DOUBLE_EQ(*dataset.sequences[1].speed, 2.0 / 3.0);
+  // Unknown speed: neither, with a warning naming the ground truth.
+  EXPECT_TRUE(dataset.sequences[2].categories.empty());
+  ASSERT_EQ(capture.Warnings().size(), 1u);
+  EXPECT_NE(capture.Warnings()[0].find("blinking.txt"), std::string::npos);
+
+  // The threshold decides: 2/3 is not above 0.7.
+  options.fast_speed = 0.7;
+  EXPECT_TRUE(ReadDataset(dir.path(), options).sequences[1].HasCategory("slow"));
+  options.fast_speed = 1.0;
+  EXPECT_FALSE(options.Check());
+  EXPECT_THROW(ReadDataset(dir.path(), options), std::invalid_argument);
+}
+
+TEST(DatasetTest, ResultsCarryConfidenceInAColumnOrAConfFile) {
+  test::TempDir dir;
+  fs::create_directories(dir / "res" / "kcf");
+  fs::create_directories(dir / "res" / "rgbd");
+  fs::create_directories(dir / "res" / ".git");
+  EXPECT_EQ(ListTrackers(dir / "res"), (std::vector<std::string>{"kcf", "rgbd"}));
+  ExpectDataError([&] { ListTrackers(dir / "nores"); }, "nores");
+  EXPECT_EQ(ResultsFile(dir / "res", "kcf", "bear"), dir / "res" / "kcf" / "bear.txt");
+
+  const fs::path file = dir / "res" / "kcf" / "bear.txt";
+  test::WriteFile(file, "10,20,40,60,0,0.75\nNaN,NaN,NaN,NaN,1,0.1\n1,2,3,4\n");
+  std::vector<TrackResult> results = ReadTrackerResults(file);
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_EQ(results[0].box, (MaybeBox{Box{10, 20, 30, 40}}));
+  EXPECT_EQ(results[0].confidence, 0.75);
+  EXPECT_FALSE(results[1].box.has_value());
+  EXPECT_EQ(results[2].confidence, 1.0);
+
+  // A sibling .conf wins over the column.
+  test::WriteFile(dir / "res" / "kcf" / "bear.conf", "0.5\n0.25\n0.125\n");
+  results = ReadTrackerResults(file);
+  EXPECT_EQ(results[0].confidence, 0.5);
+  EXPECT_EQ(results[2].confidence, 0.125);
+  // One value a frame, or the file is named.
+  test::WriteFile(dir / "res" / "kcf" / "bear.conf", "0.5\n0.25\n");
+  ExpectDataError([&] { ReadTrackerResults(file); }, "bear.conf");
+  test::WriteFile(dir / "res" / "kcf" / "bear.conf", "0.5\nhigh\n0.1\n");
+  ExpectDataError([&] { ReadTrackerResults(file); }, "bear.conf", 2);
+  // A malformed results line: file and line.
+  fs::remove(dir / "res" / "kcf" / "bear.conf");
+  test::WriteFile(file, "10,20,40,60\n10,20,40\n");
+  ExpectDataError([&] { ReadTrackerResults(file); }, "bear.txt", 2);
+}
+
+TEST(DatasetTest, TableCategoriesInThePapersOrder) {
+  EXPECT_EQ(TableCategories().size(), 11u);
+  EXPECT_EQ(TableCategories()[0], "human");
+  EXPECT_EQ(TableCategories()[8], "no_occlusion");
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

@@ -1,0 +1,106 @@
+#include "tracking/io/sequence_info.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/test_support.h"
+#include "tests/tracking/io/io_fixtures.h"
+
+namespace rgbd::tracking {
+namespace {
+
+using ::rgbd::test::TempDir;
+using ::rgbd::test::WriteFile;
+using testing::DataErrorOf;
+using testing::WriteTestPtbSequence;
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+void WriteVotFrame(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir / "color");
+  std::filesystem::create_directories(dir / "depth");
+  ASSERT_TRUE(
+      cv::imwrite((dir / "color/00000001.jpg").string(), testing::TestColor(32, 24, 1)));
+  ASSERT_TRUE(
+      cv::imwrite((dir / "depth/00000001.png").string(), testing::TestDepth(32, 24, 1)));
+}
+
+TEST(SequenceInfoTest, FormatNames) {
+  EXPECT_STREQ(ToString(SequenceFormat::kPtb), "ptb");
+  EXPECT_STREQ(ToString(SequenceFormat::kTum), "tum");
+  EXPECT_STREQ(ToString(SequenceFormat::kVot), "vot");
+}
+
+TEST(SequenceInfoTest, NameIsTheFolderName) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "bear_front");
+  EXPECT_EQ(SequenceNameOf(dir / "bear_front"), "bear_front");
+  EXPECT_EQ(SequenceNameOf(dir.path() / "bear_front" / ""), "bear_front");
+  EXPECT_EQ(SequenceNameOf(dir / "bear_front" / "."), "bear_front");
+  EXPECT_EQ(SequenceNameOf(dir / "not_yet_there"), "not_yet_there");
+  // A link keeps the name it was given.
+  std::filesystem::create_directory_symlink(dir / "bear_front", dir / "bear");
+  EXPECT_EQ(SequenceNameOf(dir / "bear"), "bear");
+}
+
+TEST(SequenceInfoTest, FramesJsonMeansPtb) {
+  TempDir dir;
+  WriteTestPtbSequence(dir / "toy", 2);
+  const SequenceInfo info = ReadSequenceInfo(dir / "toy");
+  EXPECT_EQ(info.format, SequenceFormat::kPtb);
+  EXPECT_EQ(info.Length(), 2);
+  EXPECT_EQ(info.name, "toy");
+}
+
+TEST(SequenceInfoTest, TumListsMeanTum) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  const SequenceInfo info = ReadSequenceInfo(data / "tum-sample");
+  EXPECT_EQ(info.format, SequenceFormat::kTum);
+  EXPECT_EQ(info.Length(), 17);
+}
+
+TEST(SequenceInfoTest, SequenceFileOrVotFoldersMeanVot) {
+  TempDir dir;
+  WriteVotFrame(dir / "a");
+  WriteFile(dir / "a" / "sequence", "channels.color=color/%08d.jpg\n");
+  EXPECT_EQ(ReadSequenceInfo(dir / "a").format, SequenceFormat::kVot);
+  WriteVotFrame(dir / "b");
+  WriteFile(dir / "b" / "groundtruth.txt", "1,2,3,4\n");
+  const SequenceInfo info = ReadSequenceInfo(dir / "b");
+  EXPECT_EQ(info.format, SequenceFormat::kVot);
+  EXPECT_EQ(info.ground_truth.size(), 1u);
+}
+
+TEST(SequenceInfoTest, PtbGroundTruthWithoutFramesJsonNamesTheMissingFile) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  const std::string message =
+      DataErrorOf([&] { ReadSequenceInfo(data / "ptb/bear_front"); });
+  EXPECT_TRUE(Contains(message, "bear_front/frames.json: file not found")) << message;
+}
+
+TEST(SequenceInfoTest, OtherFoldersAreRefusedByName) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "empty");
+  std::string message = DataErrorOf([&] { ReadSequenceInfo(dir / "empty"); });
+  EXPECT_TRUE(Contains(message, "empty: not an RGBD sequence")) << message;
+  message = DataErrorOf([&] { ReadSequenceInfo(dir / "absent"); });
+  EXPECT_TRUE(Contains(message, "absent: no such folder")) << message;
+  // rgb.txt alone is not TUM.
+  std::filesystem::create_directories(dir / "half");
+  WriteFile(dir / "half" / "rgb.txt", "1.0 rgb/1.png\n");
+  message = DataErrorOf([&] { ReadSequenceInfo(dir / "half"); });
+  EXPECT_TRUE(Contains(message, "half: not an RGBD sequence")) << message;
+}
+
+TEST(SequenceInfoTest, MalformedFilesPropagateTheirMessage) {
+  TempDir dir;
+  WriteTestPtbSequence(dir / "toy", 2);
+  WriteFile(dir / "toy" / "frames.json", "{");
+  const std::string message = DataErrorOf([&] { ReadSequenceInfo(dir / "toy"); });
+  EXPECT_TRUE(Contains(message, "toy/frames.json:")) << message;
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

@@ -1,0 +1,388 @@
+#include "tracking/synth/synth_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <future>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "tests/test_support.h"
+#include "tracking/io/dataset.h"
+#include "tracking/io/frame_loader.h"
+#include "tracking/io/ptb_format.h"
+
+namespace rgbd::tracking {
+namespace {
+
+using Eigen::Vector3d;
+
+// A person walking across the room behind a cabinet, at 160 x 120.
+SynthSpec WalkBehind(SynthOcclusion occlusion, int frames = 60) {
+  SynthSpec s;
+  s.name = "walk";
+  s.seed = 17;
+  s.num_frames = frames;
+  s.path = {Vector3d(-1.5, 3.0, 0), Vector3d(1.5, 3.0, 0)};
+  s.target_speed = 1.5;
+  s.occlusion = occlusion;
+  s.occlusion_time_s = (frames / 2) / 30.0;
+  s.occlusion_frames = 10;
+  s.clutter = 6;
+  return s.WithImageSize(160, 120);
+}
+
+bool SameImage(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() &&
+         cv::norm(a, b, cv::NORM_INF) == 0.0;
+}
+
+TEST(SynthSceneTest, SameSeedSameFramesDifferentSeedDifferentFrames) {
+  const SynthSpec spec = WalkBehind(SynthOcclusion::kFull, 20);
+  const SynthScene a(spec), b(spec);
+  SynthSpec other = spec;
+  other.seed = 18;
+  const SynthScene c(other);
+  for (const int i : {0, 7, 19}) {
+    const SynthFrame fa = a.Render(i), fb = b.Render(i), fc = c.Render(i);
+    EXPECT_TRUE(SameImage(fa.rgbd.color, fb.rgbd.color)) << i;
+    EXPECT_TRUE(SameImage(fa.rgbd.depth, fb.rgbd.depth)) << i;
+    EXPECT_TRUE(SameImage(fa.ids, fb.ids)) << i;
+    EXPECT_EQ(fa.truth.box, fb.truth.box);
+    EXPECT_FALSE(SameImage(fa.rgbd.color, fc.rgbd.color)) << i;
+    EXPECT_FALSE(SameImage(fa.rgbd.depth, fc.rgbd.depth)) << i;
+  }
+  // Rendering on other threads, in another order, changes nothing.
+  auto far = std::async(std::launch::async, [&] { return a.Render(19); });
+  auto near = std::async(std::launch::async, [&] { return b.Render(7); });
+  EXPECT_TRUE(SameImage(far.get().rgbd.color, b.Render(19).rgbd.color));
+  EXPECT_TRUE(SameImage(near.get().rgbd.depth, a.Render(7).rgbd.depth));
+}
+
+TEST(SynthSceneTest, ShorteningASequenceKeepsItsFrames) {
+  // The layout (furniture, occluder) does not depend on the length, so
+  // `--frames 20` gives the first 20 frames of the full sequence.
+  SynthSpec spec = WalkBehind(SynthOcclusion::kFull, 60);
+  SynthSpec short_spec = spec;
+  short_spec.num_frames = 20;
+  const SynthScene full(spec), part(short_spec);
+  for (const int i : {0, 10, 19}) {
+    const SynthFrame a = full.Render(i), b = part.Render(i);
+    EXPECT_TRUE(SameImage(a.rgbd.color, b.rgbd.color)) << i;
+    EXPECT_TRUE(SameImage(a.rgbd.depth, b.rgbd.depth)) << i;
+  }
+}
+
+TEST(SynthSceneTest, GroundTruthIsTheMinimalBoxOfVisibleTargetPixels) {
+  const SynthScene scene(WalkBehind(SynthOcclusion::kFull));
+  int hidden = 0, partial = 0;
+  for (int i = 0; i < scene.NumFrames(); ++i) {
+    const SynthFrame f = scene.Render(i);
+    int x0 = f.ids.cols, y0 = f.ids.rows, x1 = -1, y1 = -1, n = 0;
+    for (int v = 0; v < f.ids.rows; ++v) {
+      for (int u = 0; u < f.ids.cols; ++u) {
+        if (f.ids.at<uint16_t>(v, u) != kSynthTargetId) continue;
+        ++n;
+        x0 = std::min(x0, u);
+        x1 = std::max(x1, u);
+        y0 = std::min(y0, v);
+        y1 = std::max(y1, v);
+      }
+    }
+    EXPECT_EQ(f.truth.visible_pixels, n) << i;
+    if (n == 0) {
+      EXPECT_FALSE(f.truth.box.has_value()) << i;
+      ++hidden;
+    } else {
+      ASSERT_TRUE(f.truth.box.has_value()) << i;
+      EXPECT_EQ(*f.truth.box,
+                (Box{double(x0), double(y0), double(x1 - x0 + 1), double(y1 - y0 + 1)}))
+          << i;
+    }
+    if (f.truth.InView() && f.truth.visible_fraction < 1.0 && n > 0) ++partial;
+    // The fast path gives exactly the same truth.
+    const SynthTruth t = scene.RenderTruth(i);
+    EXPECT_EQ(t.box, f.truth.box) << i;
+    EXPECT_EQ(t.visible_pixels, f.truth.visible_pixels) << i;
+    EXPECT_EQ(t.unoccluded_pixels, f.truth.unoccluded_pixels) << i;
+  }
+  // The cabinet hides the whole target for a while, and parts of it around that.
+  EXPECT_GE(hidden, 8);
+  EXPECT_GE(partial, 4);
+}
+
+TEST(SynthSceneTest, FullOcclusionHasNoBoxWhileTheTargetIsInView) {
+  const SynthScene scene(WalkBehind(SynthOcclusion::kFull));
+  const int middle = scene.NumFrames() / 2;
+  const SynthTruth t = scene.RenderTruth(middle);
+  EXPECT_TRUE(t.InView());
+  EXPECT_GT(t.unoccluded_pixels, 200);
+  EXPECT_EQ(t.visible_pixels, 0);
+  EXPECT_EQ(t.visible_fraction, 0.0);
+  EXPECT_FALSE(t.box.has_value());
+  // Without the occluder the same frame shows the whole target.
+  const SynthScene open(WalkBehind(SynthOcclusion::kNone));
+  const SynthTruth u = open.RenderTruth(middle);
+  ASSERT_TRUE(u.box.has_value());
+  EXPECT_EQ(u.visible_fraction, 1.0);
+  EXPECT_EQ(u.unoccluded_pixels, t.unoccluded_pixels);
+}
+
+TEST(SynthSceneTest, PartialOcclusionShrinksTheBoxToTheVisiblePart) {
+  const SynthScene occluded(WalkBehind(SynthOcclusion::kPartial));
+  const SynthScene open(WalkBehind(SynthOcclusion::kNone));
+  int compared = 0, shorter = 0;
+  for (int i = 0; i < occluded.NumFrames(); ++i) {
+    // The occluder's random stream does not move the target.
+    const auto a = occluded.TargetPrimitives(i), b = open.TargetPrimitives(i);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_TRUE(a[0].pose.isApprox(b[0].pose, 0.0));
+    const SynthTruth p = occluded.RenderTruth(i), q = open.RenderTruth(i);
+    ASSERT_TRUE(q.box.has_value());
+    ASSERT_TRUE(p.box.has_value()) << "a partial occluder never hides everything: " << i;
+    if (p.visible_fraction >= 0.9) continue;
+    ++compared;
+    EXPECT_LT(p.box->Area(), 0.9 * q.box->Area()) << i;
+    EXPECT_EQ(IntersectionArea(*p.box, *q.box), p.box->Area()) << i;  // inside
+    // Shorter once both feet are hidden, narrower while one still shows.
+    EXPECT_TRUE(p.box->h < q.box->h || p.box->w < q.box->w) << i;
+    shorter += p.box->h < q.box->h;
+    EXPECT_EQ(p.box->y, q.box->y) << i;  // the top stays visible
+  }
+  EXPECT_GE(compared, 5);
+  EXPECT_GE(shorter, 3);
+}
+
+TEST(SynthSceneTest, ArticulatedTargetsDeform) {
+  for (const SynthTargetKind kind : {SynthTargetKind::kHuman, SynthTargetKind::kAnimal}) {
+    SynthSpec spec = WalkBehind(SynthOcclusion::kNone, 45);
+    spec.target = kind;
+    spec.target_speed = 0.9;
+    spec = spec.WithImageSize(320, 240);
+    const SynthScene scene(spec);
+    std::vector<SynthTruth> truth;
+    for (int i = 0; i < scene.NumFrames(); ++i) truth.push_back(scene.RenderTruth(i));
+    const SynthSequenceStats stats = ComputeSynthStats(truth, spec.camera);
+    EXPECT_EQ(stats.no_box_frames, 0);
+    // Swinging legs and arms change the box's shape by a third or more.
+    EXPECT_GT(stats.max_aspect / stats.min_aspect, 1.3) << static_cast<int>(kind);
+  }
+}
+
+TEST(SynthSceneTest, EveryTargetKindAndShapeIsVisible) {
+  for (int kind = 0; kind < 3; ++kind) {
+    for (int shape = 0; shape < (kind == 0 ? 4 : 1); ++shape) {
+      SynthSpec spec;
+      spec.target = static_cast<SynthTargetKind>(kind);
+      spec.rigid_shape = static_cast<SynthRigidShape>(shape);
+      spec.num_frames = 5;
+      spec.path = {Vector3d(0.0, 2.0, 1.0)};
+      spec = spec.WithImageSize(160, 120);
+      const SynthFrame f = SynthScene(spec).Render(2);
+      ASSERT_TRUE(f.truth.box.has_value()) << kind << "/" << shape;
+      EXPECT_EQ(f.truth.visible_fraction, 1.0);
+      EXPECT_GT(f.truth.visible_pixels, 30);
+      // Depth on the target is its true depth, within the noise model.
+      const cv::Rect r(int(f.truth.box->x),
+                       int(f.truth.box->y),
+                       int(f.truth.box->w),
+                       int(f.truth.box->h));
+      double err = 0.0;
+      int n = 0;
+      for (int v = r.y; v < r.y + r.height; ++v) {
+        for (int u = r.x; u < r.x + r.width; ++u) {
+          const uint16_t mm = f.rgbd.depth.at<uint16_t>(v, u);
+          if (f.ids.at<uint16_t>(v, u) != kSynthTargetId || mm == 0) continue;
+          err += std::abs(mm - 1000.0 * f.true_depth.at<float>(v, u));
+          ++n;
+        }
+      }
+      ASSERT_GT(n, 10);
+      EXPECT_LT(err / n, 10.0);  // sigma at ~2 m is 6 mm
+    }
+  }
+}
+
+TEST(SynthSceneTest, FramesHaveKinectRangeDepthAnd30FpsTimestamps) {
+  const SynthScene scene(WalkBehind(SynthOcclusion::kNone, 10));
+  for (int i = 0; i < 10; ++i) {
+    const SynthFrame f = scene.Render(i, false);
+    EXPECT_EQ(f.rgbd.index, i);
+    EXPECT_EQ(f.rgbd.color_timestamp_us, std::llround(i * 1e6 / 30.0));
+    EXPECT_EQ(f.rgbd.depth_timestamp_us, f.rgbd.color_timestamp_us);
+    EXPECT_EQ(f.rgbd.color.type(), CV_8UC3);
+    ASSERT_EQ(f.rgbd.depth.type(), CV_16UC1);
+    EXPECT_TRUE(f.ids.empty());
+    double lo, hi;
+    cv::minMaxLoc(f.rgbd.depth, &lo, &hi, nullptr, nullptr, f.rgbd.depth > 0);
+    EXPECT_GE(lo, 500.0);
+    EXPECT_LE(hi, 6000.0);
+    // Mostly valid, with holes: edges, shadows, dropouts, far corners.
+    const double valid = cv::countNonZero(f.rgbd.depth) / double(f.rgbd.depth.total());
+    EXPECT_GT(valid, 0.6);
+    EXPECT_LT(valid, 0.995);
+  }
+  EXPECT_THROW(scene.Render(10), std::out_of_range);
+  EXPECT_THROW(scene.RenderTruth(-1), std::out_of_range);
+}
+
+TEST(SynthSceneTest, ImageSizeScalesTheGroundTruth) {
+  SynthSpec spec = WalkBehind(SynthOcclusion::kNone, 5);
+  const SynthTruth big = SynthScene(spec.WithImageSize(640, 480)).RenderTruth(2);
+  const SynthTruth small = SynthScene(spec.WithImageSize(320, 240)).RenderTruth(2);
+  ASSERT_TRUE(big.box && small.box);
+  EXPECT_NEAR(small.box->x, big.box->x / 2, 1.5);
+  EXPECT_NEAR(small.box->y, big.box->y / 2, 1.5);
+  EXPECT_NEAR(small.box->w, big.box->w / 2, 1.5);
+  EXPECT_NEAR(small.box->h, big.box->h / 2, 1.5);
+}
+
+TEST(SynthSceneTest, StatsFollowThePaperDefinitions) {
+  auto truth = [](double x, double vis = 1.0) {
+    SynthTruth t;
+    t.box = Box{x, 10, 10, 20};
+    t.visible_pixels = 100;
+    t.unoccluded_pixels = 100;
+    t.visible_fraction = vis;
+    return t;
+  };
+  SynthTruth hidden;
+  hidden.unoccluded_pixels = 100;
+  SynthTruth out_of_view;
+  // Shifts of 1 and 2 px: 1 - IoU = 1 - 9/11 and 1 - 8/12. The shift of 5
+  // px into a partly occluded frame does not count ("when no occlusion
+  // occurs"), nor do pairs with a missing box.
+  const std::vector<SynthTruth> seq = {truth(0),
+                                       truth(1),
+                                       truth(3),
+                                       truth(8, 0.5),
+                                       hidden,
+                                       truth(20),
+                                       out_of_view,
+                                       truth(40)};
+  Intrinsics k;
+  k.width = 100;
+  k.height = 40;
+  const SynthSequenceStats s = ComputeSynthStats(seq, k);
+  EXPECT_NEAR(s.speed, 1.0 - 8.0 / 12.0, 1e-12);
+  EXPECT_NEAR(s.speed_all_boxes, 1.0 - 5.0 / 15.0, 1e-12);
+  EXPECT_EQ(s.occluded_frames, 2);  // the half-visible one and the hidden one
+  EXPECT_EQ(s.no_box_frames, 2);
+  EXPECT_EQ(s.out_of_view_frames, 1);
+  EXPECT_EQ(s.min_visible_fraction, 0.0);
+  EXPECT_NEAR(s.median_area_fraction, 200.0 / 4000.0, 1e-12);  // unoccluded frames only
+  EXPECT_EQ(s.min_aspect, 0.5);
+  // The same speed as the evaluator's TargetSpeed on the boxes alone.
+  std::vector<MaybeBox> boxes;
+  for (const SynthTruth& t : seq) boxes.push_back(t.box);
+  EXPECT_NEAR(*TargetSpeed(boxes), s.speed_all_boxes, 1e-12);
+
+  SynthSpec spec;
+  spec.target = SynthTargetKind::kAnimal;
+  EXPECT_EQ(
+      SynthCategories(spec, s),
+      (std::vector<std::string>{"animal", "large", "fast", "occlusion", "passive"}));
+  SynthSequenceStats fast;
+  fast.speed = kSynthFastSpeed + 0.01;
+  fast.median_area_fraction = kSynthLargeAreaFraction - 0.001;
+  spec.camera_motion.pan_amplitude_deg = 5.0;
+  EXPECT_EQ(
+      SynthCategories(spec, fast),
+      (std::vector<std::string>{"animal", "small", "fast", "no_occlusion", "active"}));
+  EXPECT_EQ(kSynthFastSpeed, DatasetOptions{}.fast_speed);
+}
+
+TEST(SynthSceneTest, SpecChecksAndDeclaredCategories) {
+  SynthSpec spec;
+  EXPECT_TRUE(spec.Check());
+  EXPECT_EQ(spec.Categories(),
+            (std::vector<std::string>{"human", "no_occlusion", "passive"}));
+  spec.expected_size = SynthSizeClass::kSmall;
+  spec.expected_speed = SynthSpeedClass::kFast;
+  spec.occlusion = SynthOcclusion::kGradual;
+  spec.camera_motion.follow = 0.1;
+  spec.target = SynthTargetKind::kRigid;
+  EXPECT_EQ(spec.Categories(),
+            (std::vector<std::string>{"rigid", "small", "fast", "occlusion", "active"}));
+  auto bad = [](auto change) {
+    SynthSpec s;
+    change(s);
+    return !s.Check();
+  };
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.num_frames = 0; }));
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.name.clear(); }));
+  EXPECT_TRUE(
+      bad([](SynthSpec& s) { s.path = {Vector3d(5.0, 2.0, 0.0)}; }));  // outside the room
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.target_speed = -1.0; }));
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.occlusion_time_s = -1.0; }));
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.camera_motion.follow = 2.0; }));
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.depth_noise.dropout_probability = 2.0; }));
+  EXPECT_TRUE(bad([](SynthSpec& s) { s.camera.fx = 0.0; }));
+  SynthSpec invalid;
+  invalid.num_frames = -3;
+  EXPECT_THROW(SynthScene{invalid}, std::invalid_argument);
+}
+
+TEST(SynthSceneTest, WritesAPtbSequenceThatReadsBackIdentically) {
+  const test::TempDir tmp("synth_scene_test");
+  SynthSpec spec = WalkBehind(SynthOcclusion::kFull, 36);
+  const std::filesystem::path dir = tmp / "synth_walk";
+  std::vector<double> progress;
+  const auto summary = WriteSynthSequence(spec, dir, [&](double f) {
+    progress.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(summary.has_value());
+  EXPECT_EQ(summary->name, "synth_walk");
+  EXPECT_EQ(summary->num_frames, 36);
+  ASSERT_EQ(progress.size(), 36u);
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+
+  const SequenceInfo info = ReadPtbSequence(dir);
+  ASSERT_EQ(info.Length(), 36);
+  EXPECT_EQ(info.camera, spec.camera);
+  EXPECT_EQ(info.categories, summary->categories);
+  EXPECT_EQ(info.categories[3], "occlusion");
+  ASSERT_EQ(info.ground_truth.size(), 36u);
+  ASSERT_TRUE(info.init_box.has_value());
+  EXPECT_EQ(*info.init_box, *info.ground_truth[0]);
+  const SynthScene scene(spec);
+  int no_box = 0;
+  for (int i = 0; i < 36; ++i) {
+    const SynthFrame f = scene.Render(i, false);
+    EXPECT_EQ(info.ground_truth[static_cast<size_t>(i)], f.truth.box) << i;
+    no_box += !f.truth.box;
+    EXPECT_EQ(info.frames[static_cast<size_t>(i)].color_timestamp_us,
+              f.rgbd.color_timestamp_us);
+    if (i % 7 == 0) {
+      const RgbdFrame loaded = LoadFrame(info, i);
+      EXPECT_TRUE(SameImage(loaded.color, f.rgbd.color)) << i;
+      EXPECT_TRUE(SameImage(loaded.depth, f.rgbd.depth)) << i;
+    }
+  }
+  EXPECT_GT(no_box, 0);  // NaN rows made it to the file and back
+  // The evaluator's speed from the file is the all-boxes speed measured here.
+  EXPECT_NEAR(*TargetSpeed(ReadGroundTruth(dir)), summary->stats.speed_all_boxes, 1e-9);
+}
+
+TEST(SynthSceneTest, WriteCancelsAndRefusesAnInvisibleStart) {
+  const test::TempDir tmp("synth_scene_test");
+  const std::filesystem::path dir = tmp / "cancelled";
+  int calls = 0;
+  const auto summary = WriteSynthSequence(
+      WalkBehind(SynthOcclusion::kNone, 30), dir, [&](double) { return ++calls < 5; });
+  EXPECT_FALSE(summary.has_value());
+  EXPECT_EQ(calls, 5);
+  EXPECT_FALSE(std::filesystem::exists(dir / "frames.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir));  // it did not exist before
+
+  SynthSpec behind = WalkBehind(SynthOcclusion::kNone, 5);
+  behind.path = {Vector3d(0.0, -1.0, 0.0)};  // behind the camera
+  EXPECT_THROW(WriteSynthSequence(behind, tmp / "behind"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

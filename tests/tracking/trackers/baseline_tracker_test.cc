@@ -1,0 +1,259 @@
+#include "tracking/trackers/baseline_tracker.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tracking/eval/evaluation.h"
+#include "tracking/synth/synth_scene.h"
+#include "tracking/synth/synth_suite.h"
+
+namespace rgbd::tracking {
+namespace {
+
+struct Clip {
+  std::vector<RgbdFrame> frames;
+  std::vector<MaybeBox> truth;
+};
+
+Clip Render(const SynthSpec& spec, int frames) {
+  SynthSpec s = spec;
+  if (frames > 0) s.num_frames = frames;
+  const SynthScene scene(s);
+  Clip clip;
+  for (int i = 0; i < scene.NumFrames(); ++i) {
+    SynthFrame f = scene.Render(i, /*with_buffers=*/false);
+    clip.frames.push_back(std::move(f.rgbd));
+    clip.truth.push_back(f.truth.box);
+  }
+  return clip;
+}
+
+SynthSpec SuiteSpec(const std::string& name) {
+  for (const SynthSpec& s : BuiltInSuite()) {
+    if (s.name == name) return s;
+  }
+  throw std::logic_error("no suite sequence " + name);
+}
+
+// The demo: a person walks behind a partition and is fully hidden for a
+// stretch of frames in the middle.
+const Clip& Demo() {
+  static const Clip clip = Render(DemoSpec(), 0);
+  return clip;
+}
+
+std::vector<TrackResult> RunOver(Tracker& tracker, const Clip& clip, const Box& start) {
+  tracker.Init(clip.frames[0], start);
+  std::vector<TrackResult> out{{start, 1.0}};
+  for (size_t i = 1; i < clip.frames.size(); ++i) out.push_back(tracker.Update(clip.frames[i]));
+  return out;
+}
+
+TEST(BaselineTrackerTest, VariantsAreOptionSets) {
+  EXPECT_FALSE(BaselineVariant("rgb").use_depth_features);
+  EXPECT_FALSE(BaselineVariant("rgb").handle_occlusion);
+  EXPECT_TRUE(BaselineVariant("RGBD").use_depth_features);
+  EXPECT_FALSE(BaselineVariant("rgbd").handle_occlusion);
+  EXPECT_FALSE(BaselineVariant("RGBOcc").use_depth_features);
+  EXPECT_TRUE(BaselineVariant("rgbocc").handle_occlusion);
+  EXPECT_TRUE(BaselineVariant("rgbdocc").use_depth_features);
+  EXPECT_TRUE(BaselineVariant("rgbdocc").handle_occlusion);
+  EXPECT_THROW(BaselineVariant("rgbx"), std::invalid_argument);
+  for (const char* name : {"rgb", "rgbd", "rgbocc", "rgbdocc"}) {
+    EXPECT_EQ(CreateTracker(name)->Name(), name);
+  }
+  EXPECT_EQ(CreateTracker("RGBDOcc")->Name(), "rgbdocc");
+  BaselineOptions bad;
+  bad.alpha = -1.0;
+  EXPECT_FALSE(bad.Check());
+  EXPECT_THROW(BaselineTracker{bad}, std::invalid_argument);
+}
+
+TEST(BaselineTrackerTest, Errors) {
+  const Clip& clip = Demo();
+  BaselineTracker tracker(BaselineVariant("rgbdocc"));
+  EXPECT_THROW(tracker.Update(clip.frames[1]), std::logic_error);
+  EXPECT_THROW(tracker.Init(clip.frames[0], Box{0, 0, 0, 5}), std::invalid_argument);
+  EXPECT_THROW(tracker.Init(clip.frames[0], Box{900, 900, 40, 40}), std::invalid_argument);
+  tracker.Init(clip.frames[0], *clip.truth[0]);
+  RgbdFrame small;
+  small.color = cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0));
+  EXPECT_THROW(tracker.Update(small), std::invalid_argument);
+}
+
+// Occlusion handling end to end on the demo: O_i rises as the partition
+// covers the person, the tracker enters the occlusion state and outputs no
+// box while the person is hidden (where RGBD without occlusion handling
+// keeps a box: Type II errors), then recovers the person on the other side.
+TEST(BaselineTrackerTest, NoBoxWhileFullyOccludedThenRecovers) {
+  const Clip& clip = Demo();
+  ASSERT_TRUE(clip.truth[0].has_value());
+  BaselineTracker occ(BaselineVariant("rgbdocc"), "rgbdocc");
+  occ.Init(clip.frames[0], *clip.truth[0]);
+  std::vector<TrackResult> results{{*clip.truth[0], 1.0}};
+  std::vector<double> likelihood{0.0};
+  int first_occluded = -1;
+  for (size_t i = 1; i < clip.frames.size(); ++i) {
+    results.push_back(occ.Update(clip.frames[i]));
+    likelihood.push_back(occ.State().occlusion_likelihood);
+    if (first_occluded < 0 && occ.State().occluded) first_occluded = static_cast<int>(i);
+  }
+  ASSERT_GT(first_occluded, 5) << "never entered the occlusion state";
+
+  int hidden = 0, hidden_without_box = 0, first_hidden = -1, last_hidden = -1;
+  for (size_t i = 0; i < clip.truth.size(); ++i) {
+    if (clip.truth[i]) continue;
+    ++hidden;
+    hidden_without_box += !results[i].box;
+    if (first_hidden < 0) first_hidden = static_cast<int>(i);
+    last_hidden = static_cast<int>(i);
+  }
+  ASSERT_GT(hidden, 10);
+  // O_i: low at the start, high just before the occlusion state.
+  EXPECT_LT(likelihood[3], 0.2);
+  EXPECT_GT(*std::max_element(likelihood.begin() + first_occluded - 3,
+                              likelihood.begin() + first_occluded + 1),
+            0.3);
+  // It enters the occlusion state about when the person disappears: not
+  // while most of the person is still visible, nor long after.
+  EXPECT_LE(first_occluded, first_hidden + 5)
+      << "occlusion state at " << first_occluded << ", hidden from " << first_hidden;
+  const MaybeBox& visible = clip.truth[static_cast<size_t>(first_occluded)];
+  EXPECT_TRUE(!visible || visible->Area() < 0.3 * clip.truth[0]->Area())
+      << "occlusion state at " << first_occluded << " with " << ToString(visible) << " visible";
+  EXPECT_GE(hidden_without_box, hidden * 9 / 10) << hidden_without_box << " of " << hidden;
+
+  // Recovery: found again soon after the person reappears.
+  int recovered = -1;
+  for (size_t i = static_cast<size_t>(last_hidden) + 1; i < clip.truth.size(); ++i) {
+    if (results[i].box && clip.truth[i] && Iou(*results[i].box, *clip.truth[i]) >= 0.5) {
+      recovered = static_cast<int>(i);
+      break;
+    }
+  }
+  ASSERT_GE(recovered, 0) << "never recovered";
+  EXPECT_LE(recovered - last_hidden, 20);
+  // And followed for a while.
+  int good = 0;
+  for (int i = recovered; i < recovered + 10; ++i) {
+    good += clip.truth[i] && results[i].box && Iou(*results[i].box, *clip.truth[i]) >= 0.5;
+  }
+  EXPECT_GE(good, 7) << "of the 10 frames after the recovery";
+
+  // Without occlusion handling the box stays on while the person is hidden.
+  BaselineTracker plain(BaselineVariant("rgbd"), "rgbd");
+  const std::vector<TrackResult> kept = RunOver(plain, clip, *clip.truth[0]);
+  int kept_boxes = 0;
+  for (size_t i = 0; i < clip.truth.size(); ++i) kept_boxes += !clip.truth[i] && kept[i].box;
+  EXPECT_GE(kept_boxes, hidden * 9 / 10);
+  std::printf("hidden %d: rgbdocc no box on %d, rgbd box on %d; recovered %d frames after\n",
+              hidden, hidden_without_box, kept_boxes, recovered - last_hidden);
+}
+
+// The annotator's corrections: the depth of a corrected box is the depth
+// that touches its four sides (the person, where the wall fills more of
+// the box), the tracker goes on from the box, and "not visible" makes it
+// search.
+TEST(BaselineTrackerTest, CorrectionsKeepTheTargetsDepthAndGoOn) {
+  const Clip& clip = Demo();
+  BaselineTracker tracker(BaselineVariant("rgbdocc"), "rgbdocc");
+  tracker.Init(clip.frames[0], *clip.truth[0]);
+  const double person_mm = tracker.State().target.mean_mm;
+  for (int i = 1; i <= 10; ++i) tracker.Update(clip.frames[static_cast<size_t>(i)]);
+  const RgbdFrame& frame = clip.frames[10];
+  const Box truth = *clip.truth[10];
+  // From scratch, the box's nearest big mode is the wall behind the person.
+  ASSERT_GT(FitTargetDepth(frame.depth, truth).mean_mm, person_mm + 1000.0);
+  ASSERT_TRUE(tracker.Correct(frame, truth));
+  EXPECT_NEAR(tracker.State().target.mean_mm, person_mm, 300.0);
+  EXPECT_FALSE(tracker.State().occluded);
+  ASSERT_TRUE(tracker.State().model_box.has_value());
+  EXPECT_NEAR(tracker.State().model_box->CenterX(), truth.CenterX(), 1.0);
+  EXPECT_NEAR(tracker.State().model_box->CenterY(), truth.CenterY(), 1.0);
+  int good = 0;
+  for (int i = 11; i <= 20; ++i) {
+    const TrackResult r = tracker.Update(clip.frames[static_cast<size_t>(i)]);
+    good += r.box && clip.truth[static_cast<size_t>(i)] &&
+            Iou(*r.box, *clip.truth[static_cast<size_t>(i)]) >= 0.5;
+  }
+  EXPECT_GE(good, 8) << "of the 10 frames after the correction";
+
+  // "Not visible": the occlusion state, which searches; true (it goes on).
+  EXPECT_TRUE(tracker.Correct(clip.frames[20], std::nullopt));
+  EXPECT_TRUE(tracker.State().occluded);
+  // A box it cannot take is refused as by Init.
+  EXPECT_THROW(tracker.Correct(clip.frames[20], Box{-50, -50, 20, 20}), std::invalid_argument);
+
+  // While occluded, a sliver (under recover_min_area of the target) does
+  // not replace the models: the search goes on.
+  const Box sliver{truth.x, truth.y, 0.3 * truth.w, 0.3 * truth.h};
+  EXPECT_TRUE(tracker.Correct(clip.frames[20], sliver));
+  EXPECT_TRUE(tracker.State().occluded);
+  // Without occlusion handling there is no search: it gives up.
+  BaselineTracker plain(BaselineVariant("rgbd"), "rgbd");
+  plain.Init(clip.frames[0], *clip.truth[0]);
+  plain.Update(clip.frames[1]);
+  EXPECT_FALSE(plain.Correct(clip.frames[1], std::nullopt));
+
+  // Before Init a box starts it; nothing to go on without one.
+  BaselineTracker fresh(BaselineVariant("rgbdocc"), "rgbdocc");
+  EXPECT_FALSE(fresh.Correct(clip.frames[0], std::nullopt));
+  EXPECT_TRUE(fresh.Correct(clip.frames[0], *clip.truth[0]));
+  EXPECT_TRUE(fresh.Update(clip.frames[1]).box.has_value());
+}
+
+// A person walking behind a cabinet that hides most of their box: the
+// corrected box is still followed (its depth agrees in little of it), and
+// the reported box keeps the person's whole depth extent.
+TEST(BaselineTrackerTest, FollowsAPersonMostlyBehindACabinetAfterACorrection) {
+  const Clip clip = Render(SuiteSpec("synth_human_partial_textured"), 68);
+  BaselineTracker tracker(BaselineVariant("rgbdocc"), "rgbdocc");
+  tracker.Init(clip.frames[40], *clip.truth[40]);
+  for (size_t i = 41; i < 61; ++i) tracker.Update(clip.frames[i]);
+  ASSERT_TRUE(clip.truth[61].has_value());
+  const Box truth = *clip.truth[61];
+  const double agreement =
+      DepthAgreement(clip.frames[61].depth, truth,
+                     FitVisibleTargetDepth(clip.frames[61].depth, truth, {}, true), 2.5);
+  ASSERT_LT(agreement, DepthModelOptions{}.min_agreement);
+  ASSERT_TRUE(tracker.Correct(clip.frames[61], truth));
+  int followed = 0;
+  for (size_t i = 62; i < 68; ++i) {
+    const TrackResult r = tracker.Update(clip.frames[i]);
+    const bool ok = r.box && clip.truth[i] && Iou(*r.box, *clip.truth[i]) >= 0.5;
+    followed += ok;
+  }
+  EXPECT_GE(followed, 5) << "of the 6 frames after the correction";
+}
+
+// Replay: each variant started from shifted boxes on an unoccluded clip
+// stays on the target.
+TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {
+  const Clip clip = Render(SuiteSpec("synth_rigid_illumination"), 60);
+  ASSERT_TRUE(clip.truth[0].has_value());
+  const Box truth = *clip.truth[0];
+  const std::vector<cv::Point2d> shifts = {{0, 0}, {4, -3}, {-5, 4}};
+  for (const char* variant : {"rgb", "rgbd", "rgbocc", "rgbdocc"}) {
+    for (const cv::Point2d& shift : shifts) {
+      BaselineTracker tracker(BaselineVariant(variant), variant);
+      const Box start{truth.x + shift.x, truth.y + shift.y, truth.w, truth.h};
+      const FrameScores scores = ScoreFrames(RunOver(tracker, clip, start), clip.truth);
+      int success = 0;
+      for (double r : scores.overlaps) success += r >= 0.5;
+      const double rate = static_cast<double>(success) / scores.Size();
+      const double error = MeanCenterError(scores);
+      EXPECT_GE(rate, 0.9) << variant << " shifted by " << shift;
+      // Within 10 % of the box's diagonal.
+      EXPECT_LE(error, 0.1 * std::hypot(truth.w, truth.h)) << variant << " shifted by " << shift;
+      std::printf("%-8s shift (%+.0f,%+.0f): success %.2f, centre error %.1f px\n",
+                  variant, shift.x, shift.y, rate, error);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

@@ -1,0 +1,247 @@
+// Running trackers over written synthetic sequences: one sequence, a
+// dataset batch in parallel, cancelling, and bad input.
+#include "tracking/trackers/track_job.h"
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_support.h"
+#include "tracking/core/data_error.h"
+#include "tracking/io/dataset.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/synth/synth_scene.h"
+
+namespace rgbd::tracking {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kFrames = 8;
+
+// Two short 320x240 sequences "walk" and "walk2" (different seeds) in a
+// dataset folder with a manifest, written once for the whole suite.
+class TrackJobTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir("rgbdtrack_track_job");
+    dataset_ = dir_->path() / "dataset";
+    std::vector<ManifestEntry> manifest;
+    for (const auto& [name, seed] : {std::pair<const char*, uint64_t>{"walk", 1},
+                                     std::pair<const char*, uint64_t>{"walk2", 2}}) {
+      SynthSpec spec = SynthSpec().WithImageSize(320, 240);
+      spec.name = name;
+      spec.seed = seed;
+      spec.num_frames = kFrames;
+      spec.textured_target = true;
+      ASSERT_TRUE(WriteSynthSequence(spec, dataset_ / name));
+      manifest.push_back({name, {"human"}});
+    }
+    WriteManifest(dataset_ / "manifest.json", manifest);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+
+  static fs::path Sequence1() { return dataset_ / "walk"; }
+
+  static test::TempDir* dir_;
+  static fs::path dataset_;
+  test::TempDir out_{"rgbdtrack_track_out"};
+};
+
+test::TempDir* TrackJobTest::dir_ = nullptr;
+fs::path TrackJobTest::dataset_;
+
+TEST_F(TrackJobTest, KcfOverOneSequence) {
+  TrackJobOptions options;
+  options.tracker = "KCF";
+  options.sequence_dir = Sequence1();
+  options.results_file = out_ / "sub" / "walk.txt";
+  ASSERT_TRUE(options.Check());
+  std::vector<double> fractions;
+  const std::optional<TrackRun> run = TrackJob(options).Run([&](double f) {
+    fractions.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->tracker, "kcf");
+  EXPECT_EQ(run->sequence, "walk");
+  ASSERT_EQ(static_cast<int>(run->results.size()), kFrames);
+  const Box init = ReadPtbInit(Sequence1() / "init.txt");
+  ASSERT_TRUE(run->results[0].box);
+  EXPECT_EQ(*run->results[0].box, init);
+  EXPECT_EQ(run->results[0].confidence, 1.0);
+  // Timing covers the Update calls only: one per frame after the first.
+  EXPECT_EQ(run->timing.updates, kFrames - 1);
+  EXPECT_GT(run->timing.update_seconds, 0.0);
+  EXPECT_GT(run->timing.Fps(), 0.0);
+  // Progress after every frame, ending at 1.
+  ASSERT_EQ(static_cast<int>(fractions.size()), kFrames);
+  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+  for (size_t i = 1; i < fractions.size(); ++i) EXPECT_GT(fractions[i], fractions[i - 1]);
+
+  // The file reads back: same boxes (to the writer's precision) and the
+  // confidence column.
+  const std::vector<TrackResult> back = ReadPtbResults(options.results_file);
+  ASSERT_EQ(back.size(), run->results.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    ASSERT_EQ(back[i].box.has_value(), run->results[i].box.has_value()) << i;
+    EXPECT_EQ(back[i].confidence, run->results[i].confidence) << i;
+    if (!back[i].box) continue;
+    EXPECT_NEAR(back[i].box->x, run->results[i].box->x, 1e-6) << i;
+    EXPECT_NEAR(back[i].box->w, run->results[i].box->w, 1e-6) << i;
+  }
+  // KCF keeps the walker on these few frames: the last box still overlaps
+  // the ground truth (the measured IoU is about 0.6 or more).
+  const SequenceInfo info = ReadPtbSequence(Sequence1());
+  ASSERT_TRUE(run->results.back().box);
+  ASSERT_TRUE(info.ground_truth.back());
+  EXPECT_GT(Iou(*run->results.back().box, *info.ground_truth.back()), 0.3);
+}
+
+TEST_F(TrackJobTest, CancelStopsWithoutWriting) {
+  TrackJobOptions options;
+  options.tracker = "mosse";
+  options.sequence_dir = Sequence1();
+  options.results_file = out_ / "cancelled.txt";
+  int calls = 0;
+  const std::optional<TrackRun> run = TrackJob(options).Run([&](double) {
+    return ++calls < 3;
+  });
+  EXPECT_FALSE(run);
+  EXPECT_EQ(calls, 3);
+  EXPECT_FALSE(fs::exists(options.results_file));
+}
+
+TEST_F(TrackJobTest, BadInput) {
+  TrackJobOptions options;
+  options.tracker = "nosuch";
+  options.sequence_dir = Sequence1();
+  EXPECT_THROW(TrackJob(options).Run(), std::invalid_argument);
+  options.tracker = "kcf";
+  options.sequence_dir = out_ / "missing";
+  EXPECT_THROW(TrackJob(options).Run(), DataError);
+  options.sequence_dir.clear();
+  EXPECT_FALSE(options.Check());
+  EXPECT_THROW(TrackJob(options).Run(), std::invalid_argument);
+}
+
+TEST_F(TrackJobTest, NoInitBoxIsADataError) {
+  // A copy of the sequence without init.txt whose ground truth starts with
+  // an empty frame.
+  const fs::path copy = out_ / "walk";
+  fs::copy(Sequence1(), copy, fs::copy_options::recursive);
+  fs::remove(copy / "init.txt");
+  std::vector<MaybeBox> truth = ReadPtbGroundTruth(copy / "walk.txt");
+  truth[0].reset();
+  WritePtbGroundTruth(copy / "walk.txt", truth);
+  TrackJobOptions options;
+  options.tracker = "kcf";
+  options.sequence_dir = copy;
+  try {
+    TrackJob(options).Run();
+    FAIL() << "no exception";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("no init box"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrackJobTest, BatchWritesEveryTrackerAndSequence) {
+  TrackBatchOptions options;
+  options.dataset_dir = dataset_;
+  options.trackers = {"KCF", "mosse"};
+  options.results_dir = out_ / "results";
+  options.num_threads = 2;
+  ASSERT_TRUE(options.Check());
+  double last = 0.0;
+  const std::optional<TrackBatchReport> report = TrackBatchJob(options).Run([&](double f) {
+    EXPECT_GE(f, last);  // on the calling thread, so no race on `last`
+    last = f;
+    return true;
+  });
+  ASSERT_TRUE(report);
+  EXPECT_DOUBLE_EQ(last, 1.0);
+  EXPECT_EQ(report->trackers, (std::vector<std::string>{"kcf", "mosse"}));
+  EXPECT_EQ(report->sequences, (std::vector<std::string>{"walk", "walk2"}));
+  ASSERT_EQ(report->timings.size(), 2u);
+  for (const TrackTiming& timing : report->timings) {
+    EXPECT_EQ(timing.updates, 2 * (kFrames - 1));
+    EXPECT_GT(timing.Fps(), 0.0);
+  }
+  EXPECT_EQ(report->overall.updates, 4 * (kFrames - 1));
+  EXPECT_GT(report->overall.Fps(), 0.0);
+  for (const std::string tracker : {"kcf", "mosse"}) {
+    for (const std::string sequence : {"walk", "walk2"}) {
+      const fs::path file = ResultsFile(options.results_dir, tracker, sequence);
+      ASSERT_TRUE(fs::exists(file)) << file;
+      const std::vector<TrackResult> results = ReadTrackerResults(file);
+      ASSERT_EQ(static_cast<int>(results.size()), kFrames) << file;
+      EXPECT_EQ(*results[0].box, ReadPtbInit(dataset_ / sequence / "init.txt")) << file;
+    }
+  }
+  // The results folder is what `rgbdtrack eval` reads.
+  EXPECT_EQ(ListTrackers(options.results_dir), (std::vector<std::string>{"kcf", "mosse"}));
+}
+
+TEST_F(TrackJobTest, BatchSameResultsAsOneSequence) {
+  // Threads do not change the results: the batch file equals a single run.
+  TrackBatchOptions options;
+  options.dataset_dir = dataset_;
+  options.trackers = {"medianflow"};
+  options.results_dir = out_ / "results";
+  options.num_threads = 2;
+  ASSERT_TRUE(TrackBatchJob(options).Run());
+  TrackJobOptions single;
+  single.tracker = "medianflow";
+  single.sequence_dir = Sequence1();
+  single.results_file = out_ / "single.txt";
+  ASSERT_TRUE(TrackJob(single).Run());
+  EXPECT_EQ(test::ReadFile(single.results_file),
+            test::ReadFile(ResultsFile(options.results_dir, "medianflow", "walk")));
+}
+
+TEST_F(TrackJobTest, BatchProgressThatThrowsStopsTheWorkers) {
+  // An exception of the callback reaches the caller after the workers have
+  // joined (no std::terminate from a joinable thread).
+  TrackBatchOptions options;
+  options.dataset_dir = dataset_;
+  options.trackers = {"mosse"};
+  options.results_dir = out_ / "results";
+  options.num_threads = 2;
+  EXPECT_THROW(TrackBatchJob(options).Run([](double) -> bool {
+    throw std::runtime_error("from the callback");
+  }),
+               std::runtime_error);
+}
+
+TEST_F(TrackJobTest, BatchCancelAndBadTrackers) {
+  TrackBatchOptions options;
+  options.dataset_dir = dataset_;
+  options.trackers = {"kcf"};
+  options.results_dir = out_ / "results";
+  options.num_threads = 1;
+  int calls = 0;
+  EXPECT_FALSE(TrackBatchJob(options).Run([&](double) { return ++calls < 2; }));
+  EXPECT_EQ(calls, 2);
+  // Stopped in the first sequence: the second was never written.
+  EXPECT_FALSE(fs::exists(ResultsFile(options.results_dir, "kcf", "walk2")));
+
+  options.trackers = {"kcf", "nosuch"};
+  EXPECT_THROW(TrackBatchJob(options).Run(), std::invalid_argument);
+  options.trackers = {"kcf", "KCF"};
+  EXPECT_THROW(TrackBatchJob(options).Run(), std::invalid_argument);
+  options.trackers.clear();
+  EXPECT_THROW(TrackBatchJob(options).Run(), std::invalid_argument);
+  options.trackers = {"kcf"};
+  options.dataset_dir = out_ / "missing";
+  EXPECT_THROW(TrackBatchJob(options).Run(), DataError);
+}
+
+}  // namespace
+}  // namespace rgbd::tracking

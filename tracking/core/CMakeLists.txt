@@ -1,0 +1,19 @@
+# Types (box, frame, camera), errors, logging, progress, text parsing, the
+# per-thread random generator and the depth colour map.
+add_library(rgbd_tracking_core
+  box.cc
+  data_error.cc
+  depth_colormap.cc
+  logging.cc
+  text_io.cc
+  thread_rand.cc
+)
+target_link_libraries(rgbd_tracking_core
+  PUBLIC
+    opencv_core
+    opencv_imgproc
+    Eigen3::Eigen
+  PRIVATE
+    spdlog::spdlog
+)
+target_include_directories(rgbd_tracking_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,273 @@
+#include "tracking/core/text_io.h"
+
+#include <cctype>
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "tracking/core/data_error.h"
+
+namespace rgbd::tracking {
+namespace {
+
+bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+bool IsBlank(const std::string& line) {
+  for (char c : line) {
+    if (!IsSpace(c)) return false;
+  }
+  return true;
+}
+
+// strerror is not thread-safe; the category's message is.
+std::string ErrnoText() { return std::generic_category().message(errno); }
+
+std::string FieldName(const std::vector<std::string>& names, std::size_t i) {
+  if (i < names.size()) return names[i];
+  return "field " + std::to_string(i + 1);
+}
+
+// Writes all of `contents` to the open descriptor and flushes it to disk.
+bool WriteAllAndSync(int fd, const std::string& contents) {
+  const char* data = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+  return ::fsync(fd) == 0;
+}
+
+}  // namespace
+
+bool IsFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+bool IsFolder(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec);
+}
+
+std::vector<std::string> ReadLines(const std::filesystem::path& file) {
+  // An ifstream opens a folder and reads it as empty.
+  if (IsFolder(file)) throw DataError(file.string(), "is a folder, not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(file, ec);
+    throw DataError(file.string(),
+                    exists ? "cannot open file: " + ErrnoText() : "file not found");
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw DataError(file.string(), "cannot read file: " + ErrnoText());
+  std::string text = buffer.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::vector<std::string> ReadFrameLines(const std::filesystem::path& file) {
+  std::vector<std::string> lines = ReadLines(file);
+  while (!lines.empty() && IsBlank(lines.back())) lines.pop_back();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (IsBlank(lines[i])) {
+      throw DataError(file.string(),
+                      static_cast<int>(i + 1),
+                      "empty line (each line is one frame; use NaN for a frame "
+                      "without a box)");
+    }
+  }
+  return lines;
+}
+
+std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file) {
+  const std::vector<std::string> lines = ReadLines(file);
+  std::vector<NumberedLine> data;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string text = Trim(lines[i]);
+    if (text.empty() || text[0] == '#') continue;
+    data.push_back({static_cast<int>(i + 1), std::move(text)});
+  }
+  return data;
+}
+
+std::string ToLower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::string Trim(const std::string& text) {
+  std::size_t begin = 0;
+  std::size_t end = text.size();
+  while (begin < end && IsSpace(text[begin])) ++begin;
+  while (end > begin && IsSpace(text[end - 1])) --end;
+  return text.substr(begin, end - begin);
+}
+
+std::vector<std::string> SplitFields(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  if (IsBlank(line)) return fields;
+  if (separator == ' ') {
+    std::istringstream in(line);
+    std::string field;
+    while (in >> field) fields.push_back(field);
+    return fields;
+  }
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = line.find(separator, start);
+    fields.push_back(Trim(line.substr(start, end - start)));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+double ParseNumber(const std::string& text,
+                   const std::filesystem::path& file,
+                   int line,
+                   const char* field_name) {
+  // from_chars is locale-independent; it rejects a leading '+', which
+  // hand-edited files do contain.
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  double value = 0.0;
+  const auto result = std::from_chars(begin, end, value);
+  const bool parsed = result.ec == std::errc() && result.ptr == end && begin != end;
+  if (!parsed || std::isinf(value)) {
+    throw DataError(file.string(),
+                    line,
+                    std::string(field_name) + " is not a number: \"" + text + "\"");
+  }
+  return value;
+}
+
+std::vector<double> ParseNumberRow(const std::string& line,
+                                   const std::filesystem::path& file,
+                                   int line_number,
+                                   std::size_t min_fields,
+                                   std::size_t max_fields,
+                                   const std::vector<std::string>& names) {
+  const char separator = line.find(',') != std::string::npos ? ',' : ' ';
+  const std::vector<std::string> fields = SplitFields(line, separator);
+  if (fields.size() < min_fields || fields.size() > max_fields) {
+    const std::string expected =
+        min_fields == max_fields
+            ? std::to_string(min_fields)
+            : std::to_string(min_fields) + " to " + std::to_string(max_fields);
+    throw DataError(file.string(),
+                    line_number,
+                    "expected " + expected + " fields, found " +
+                        std::to_string(fields.size()) + ": \"" + line + "\"");
+  }
+  std::vector<double> values;
+  values.reserve(fields.size());
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    values.push_back(
+        ParseNumber(fields[i], file, line_number, FieldName(names, i).c_str()));
+  }
+  return values;
+}
+
+MaybeBox BoxFromXywh(const double* xywh, const std::filesystem::path& file, int line) {
+  int nans = 0;
+  for (int i = 0; i < 4; ++i) nans += std::isnan(xywh[i]) ? 1 : 0;
+  if (nans == 4) return std::nullopt;
+  if (nans > 0) {
+    throw DataError(
+        file.string(), line, "a box is either all NaN (no target) or all numbers");
+  }
+  return Box{xywh[0], xywh[1], xywh[2], xywh[3]};
+}
+
+std::string FormatNumber(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (value == std::floor(value) && std::fabs(value) < 1e15) {
+    return std::to_string(static_cast<long long>(value));
+  }
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string JoinNumbers(std::initializer_list<double> values) {
+  std::string line;
+  for (double v : values) {
+    if (!line.empty()) line += ',';
+    line += FormatNumber(v);
+  }
+  return line;
+}
+
+void RequireFiniteBox(const Box& box, const char* writer) {
+  if (!(std::isfinite(box.x) && std::isfinite(box.y) && std::isfinite(box.w) &&
+        std::isfinite(box.h))) {
+    throw std::invalid_argument(std::string(writer) +
+                                ": a box is not finite: " + ToString(MaybeBox(box)));
+  }
+}
+
+void WriteFileAtomically(const std::filesystem::path& file, const std::string& contents) {
+  // A unique temporary name beside the target, so that the rename stays on
+  // one file system and concurrent writers never share a temporary file.
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path temp = file;
+  temp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw DataError(file.string(), "cannot write file: " + ErrnoText());
+  const bool written = WriteAllAndSync(fd, contents);
+  const std::string write_error = written ? "" : ErrnoText();
+  const bool closed = ::close(fd) == 0;
+  std::error_code ec;
+  if (!written || !closed) {
+    std::filesystem::remove(temp, ec);
+    throw DataError(file.string(),
+                    "cannot write file: " + (written ? ErrnoText() : write_error));
+  }
+  std::filesystem::rename(temp, file, ec);
+  if (ec) {
+    const std::string rename_error = ec.message();
+    std::filesystem::remove(temp, ec);
+    throw DataError(file.string(), "cannot replace file: " + rename_error);
+  }
+  // The rename is durable once the folder's entry is on disk. Best effort:
+  // the new contents are already in place, and some file systems refuse to
+  // sync a folder.
+  std::filesystem::path folder = file.parent_path();
+  if (folder.empty()) folder = ".";
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+}  // namespace rgbd::tracking

@@ -1,0 +1,88 @@
+#pragma once
+
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "tracking/core/box.h"
+
+namespace rgbd::tracking {
+
+// Small helpers shared by the text-format readers and writers. Numbers are
+// parsed and printed independently of the C locale (the GUI sets it from the
+// environment, and "1,5" must never be read for 1.5).
+
+// The lines of a text file, without line terminators ("\r\n" too) and without
+// a UTF-8 byte order mark. Throws DataError when the file cannot be opened.
+std::vector<std::string> ReadLines(const std::filesystem::path& file);
+
+// The lines of a per-frame file (ground truth, results, tags), where line i is
+// frame i: blank lines at the end are dropped; a blank line before the last
+// data line throws DataError(file, line), because it would shift every frame
+// after it.
+std::vector<std::string> ReadFrameLines(const std::filesystem::path& file);
+
+// A line of a list or settings file with its 1-based number.
+struct NumberedLine {
+  int number = 0;
+  std::string text;  // trimmed
+};
+
+// The lines of a list or key=value file (TUM lists, VOT `sequence`, camera
+// files), trimmed, with blank lines and '#' comments left out.
+std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file);
+
+// Splits `line` at `separator` (or at runs of whitespace when separator is
+// ' '), trimming spaces around each field. A blank line has no fields.
+std::vector<std::string> SplitFields(const std::string& line, char separator);
+
+// Parses a number, accepting "NaN"/"nan"; throws DataError(file, line) with
+// a message naming the field when `text` is not a finite number or NaN.
+double ParseNumber(const std::string& text,
+                   const std::filesystem::path& file,
+                   int line,
+                   const char* field_name);
+
+// Parses one line of numbers separated by commas, or by whitespace when the
+// line has no comma. `names` names the fields in messages ("x", "y", ...);
+// fields beyond it are called "field N". Throws DataError(file, line) when the
+// count is outside [min_fields, max_fields] or a field is not a number.
+std::vector<double> ParseNumberRow(const std::string& line,
+                                   const std::filesystem::path& file,
+                                   int line_number,
+                                   std::size_t min_fields,
+                                   std::size_t max_fields,
+                                   const std::vector<std::string>& names = {});
+
+// x, y, w, h as read from a ground-truth line: none when all four are NaN.
+// Throws DataError(file, line) when only some are NaN.
+MaybeBox BoxFromXywh(const double* xywh, const std::filesystem::path& file, int line);
+
+// A number for a text file: integers without a decimal point, "NaN" for NaN,
+// otherwise the shortest text that reads back as the same double.
+std::string FormatNumber(double value);
+
+// FormatNumber of each value, separated by commas: "12,7.5,NaN".
+std::string JoinNumbers(std::initializer_list<double> values);
+
+// Writers refuse boxes with an infinite or NaN coordinate: that is a bug in
+// the caller (a missing box is std::nullopt), not bad input. Throws
+// std::invalid_argument naming `writer`.
+void RequireFiniteBox(const Box& box, const char* writer);
+
+std::string Trim(const std::string& text);
+// ASCII lower case (names, extensions, keys).
+std::string ToLower(std::string text);
+
+// Whether `path` is a regular file / a folder; false on any error, since the
+// readers only use these to choose what to read.
+bool IsFile(const std::filesystem::path& path);
+bool IsFolder(const std::filesystem::path& path);
+
+// Writes `contents` to `file` atomically: a temporary file in the same
+// folder, flushed to disk, then a rename, so that a crash never leaves a
+// half-written file. Throws DataError when it cannot write.
+void WriteFileAtomically(const std::filesystem::path& file, const std::string& contents);
+
+}  // namespace rgbd::tracking

@@ -1,0 +1,13 @@
+# The benchmark protocol (paper section 4.3), failure spans, batch evaluation.
+add_library(rgbd_tracking_eval
+  evaluation.cc
+  eval_job.cc
+  failure_spans.cc
+)
+target_link_libraries(rgbd_tracking_eval
+  PUBLIC
+    rgbd_tracking_io
+  PRIVATE
+    nlohmann_json::nlohmann_json
+    Threads::Threads
+)

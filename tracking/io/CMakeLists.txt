@@ -1,0 +1,21 @@
+# Sequence formats (PTB, TUM RGB-D, VOT), datasets and results files, frame
+# loading and the frame cache.
+add_library(rgbd_tracking_io
+  dataset.cc
+  depth_codec.cc
+  frame_cache.cc
+  frame_loader.cc
+  ptb_format.cc
+  sequence.cc
+  sequence_info.cc
+  tum_format.cc
+  vot_format.cc
+)
+target_link_libraries(rgbd_tracking_io
+  PUBLIC
+    rgbd_tracking_core
+  PRIVATE
+    opencv_imgcodecs
+    nlohmann_json::nlohmann_json
+    Threads::Threads
+)

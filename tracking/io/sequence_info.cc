@@ -1,0 +1,58 @@
+#include "tracking/io/sequence_info.h"
+
+#include <system_error>
+
+#include "tracking/core/data_error.h"
+#include "tracking/core/text_io.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/io/tum_format.h"
+#include "tracking/io/vot_format.h"
+
+namespace rgbd::tracking {
+const char* ToString(SequenceFormat format) {
+  switch (format) {
+    case SequenceFormat::kPtb:
+      return "ptb";
+    case SequenceFormat::kTum:
+      return "tum";
+    case SequenceFormat::kVot:
+      return "vot";
+  }
+  return "unknown";
+}
+
+std::string SequenceNameOf(const std::filesystem::path& dir) {
+  // Lexical, not canonical: a link keeps the name the user gave it.
+  std::error_code ec;
+  std::filesystem::path path = std::filesystem::absolute(dir, ec);
+  if (ec) path = dir;
+  path = path.lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();
+  return path.filename().string();
+}
+
+SequenceInfo ReadSequenceInfo(const std::filesystem::path& dir) {
+  if (!IsFolder(dir)) throw DataError(dir.string(), "no such folder");
+  if (IsFile(dir / "frames.json")) return ReadPtbSequence(dir);
+  if (IsFile(dir / "associations.txt") ||
+      (IsFile(dir / "rgb.txt") && IsFile(dir / "depth.txt"))) {
+    return ReadTumSequence(dir);
+  }
+  if (IsFile(dir / "sequence") || (IsFolder(dir / "color") && IsFolder(dir / "depth") &&
+                                   IsFile(dir / "groundtruth.txt"))) {
+    return ReadVotSequence(dir);
+  }
+  // A PTB folder without its frames.json (as the published validation ground
+  // truth comes) is the likeliest case; name the file that is missing.
+  if (IsFile(dir / "init.txt") || IsFolder(dir / "rgb")) {
+    throw DataError((dir / "frames.json").string(),
+                    "file not found: a PTB sequence needs frames.json to name its "
+                    "frames");
+  }
+  throw DataError(dir.string(),
+                  "not an RGBD sequence: expected frames.json (PTB), rgb.txt + "
+                  "depth.txt or associations.txt (TUM RGB-D), or a `sequence` "
+                  "file (VOT-RGBD)");
+}
+
+}  // namespace rgbd::tracking

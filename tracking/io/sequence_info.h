@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tracking/core/box.h"
+#include "tracking/core/camera.h"
+
+namespace rgbd::tracking {
+
+enum class SequenceFormat { kPtb, kTum, kVot };
+
+// How the 16-bit values of a depth PNG map to millimetres.
+enum class DepthEncoding {
+  kMillimetres,  // the value is the depth in mm (VOT-RGBD, CDTB, DepthTrack)
+  kPtbRotated,   // PTB: mm rotated left by 3 bits
+  kTum,          // TUM RGB-D: 5000 units per metre
+};
+
+// Where frame i of a sequence lives on disk.
+struct FrameFiles {
+  std::filesystem::path color;
+  std::filesystem::path depth;
+  int64_t color_timestamp_us = 0;
+  int64_t depth_timestamp_us = 0;
+};
+
+// Everything known about a sequence except its pixels: cheap to read, so
+// that a 10,000-frame sequence opens at once.
+struct SequenceInfo {
+  std::string name;
+  std::filesystem::path dir;
+  SequenceFormat format = SequenceFormat::kPtb;
+  DepthEncoding depth_encoding = DepthEncoding::kPtbRotated;
+  Intrinsics camera;
+  std::vector<FrameFiles> frames;
+
+  // PTB's init.txt (or the first ground-truth box when there is none).
+  MaybeBox init_box;
+  // One entry per frame from the first; may be shorter than `frames`, and is
+  // empty when the sequence has no ground truth.
+  std::vector<MaybeBox> ground_truth;
+  // Per-frame 0/1 tags (VOT tag files: "full-occlusion", "out-of-frame", ...).
+  std::map<std::string, std::vector<bool>> tags;
+  // The paper's category words ("human", "occlusion", "active", ...).
+  std::vector<std::string> categories;
+
+  int Length() const { return static_cast<int>(frames.size()); }
+};
+
+// "ptb", "tum" or "vot": stable words for messages, files and the command line.
+const char* ToString(SequenceFormat format);
+
+// The name of the sequence in `dir`: the folder's name, also for "seq/" and
+// "." (which name the folder they stand for).
+std::string SequenceNameOf(const std::filesystem::path& dir);
+
+// Reads the metadata of the sequence in `dir`, choosing the reader by what the
+// folder contains: frames.json (PTB), rgb.txt + depth.txt or associations.txt
+// (TUM), a `sequence` file or color/ + depth/ + groundtruth.txt (VOT-RGBD).
+// Throws DataError naming the file (and line) when the folder is none of
+// these or a file is malformed.
+SequenceInfo ReadSequenceInfo(const std::filesystem::path& dir);
+
+}  // namespace rgbd::tracking

@@ -1,0 +1,213 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tracking/trackers/depth_model.h"
+#include "tracking/trackers/flow_tracker.h"
+#include "tracking/trackers/svm_detector.h"
+#include "tracking/trackers/tracker.h"
+
+namespace rgbd::tracking {
+
+// The paper's baseline RGBD tracker (section 2): a linear SVM on HOG of
+// colour (and depth) run as a sliding window near the last position, an
+// optical-flow tracker, their fusion c = c_d + alpha c_t r(t, d), a Gaussian
+// model of the target's depth that drops candidates at the wrong depth and
+// re-centres the chosen box, and occlusion handling: entering an occlusion
+// state when the occlusion likelihood O_i is high and the detector unsure,
+// an occluder model tracked by flow, candidates from the detector and from
+// segmenting depth near the occluder, no box until one passes the recovery
+// test, and no model update meanwhile.
+//
+// The four variants of section 4.4 are option sets: RGB (colour HOG), RGBD
+// (colour and depth HOG), RGBOcc and RGBDOcc (the same with occlusion
+// handling). All four use the depth model when the frames have depth.
+struct BaselineOptions {
+  // Depth HOG beside the colour HOG (RGBD and RGBDOcc).
+  bool use_depth_features = true;
+  // Occlusion detection and recovery (RGBOcc and RGBDOcc).
+  bool handle_occlusion = true;
+  // Candidate gating and re-centring by the target's depth model.
+  bool use_depth_model = true;
+
+  SvmDetectorOptions detector;  // detector.hog.use_depth follows use_depth_features
+  FlowTrackerOptions flow;
+  DepthModelOptions depth;
+
+  // Fusion weight alpha of the flow tracker's vote.
+  double alpha = 0.5;
+  // Detection searches a region this many times the box's size around the
+  // position the flow predicts, at these scales of the last box.
+  double search_factor = 2.0;
+  std::vector<double> scales = {0.95, 1.0, 1.05};
+  // The flow's box predicts the position when c_t is at least this.
+  double min_flow_confidence = 0.2;
+  // Models are updated at a box whose detector confidence c_d is at least
+  // this (and O_i below occlusion_enter), the SVM every update_interval
+  // such frames (its hard negative mining is the costliest step).
+  double update_min_confidence = 0.55;
+  int update_interval = 3;
+  // The target's depth Gaussian follows the chosen box at a lower c_d than
+  // the other models: a target walking towards the camera under an unsure
+  // detector must not become its own occluder.
+  double follow_depth_min_confidence = 0.15;
+  // The target's depth is predicted with a constant velocity (an alpha-beta
+  // filter: the mean follows at depth.learning_rate, the velocity at this
+  // gain of the mean's correction), so that a target moving in depth does
+  // not fall behind its own model; without a measurement the velocity
+  // decays by depth_velocity_decay per frame.
+  double depth_velocity_gain = 0.2;
+  double depth_velocity_decay = 0.8;
+  // Occlusion state: entered when O_i > occlusion_enter and c_d of the best
+  // candidate < occlusion_max_confidence, or when no candidate agrees with
+  // the target's depth.
+  double occlusion_enter = 0.35;
+  double occlusion_max_confidence = 0.6;
+  // Below this fused confidence (c / (1 + alpha)) the tracker outputs no
+  // box even outside the occlusion state.
+  double lost_confidence = 0.15;
+  // Recovery: a candidate's area at least recover_min_area of the target's
+  // area before the occlusion, at most recover_max_occluder_overlap of it
+  // under the occluder's box, and c_d at least recover_min_confidence.
+  double recover_min_area = 0.25;
+  double recover_max_occluder_overlap = 0.35;
+  double recover_min_confidence = 0.45;
+  // When the best candidate's c_d is below redetect_confidence the detector
+  // also searches the wider region of the occlusion state around the box.
+  double redetect_confidence = 0.4;
+  // While occluded the search region starts at this many times the target's
+  // size around the occluder and the last box and grows by
+  // recovery_search_growth a frame.
+  double recovery_search_factor = 3.0;
+  double recovery_search_growth = 0.1;
+  double max_recovery_search_factor = 8.0;
+  // The box reported is the minimal box around the pixels near the tracked
+  // box (grown by tighten_context of its size) whose depth agrees with the
+  // target, as the ground truth is the minimal box around the visible part;
+  // adapt_box makes that the box the models track too.
+  bool tighten_output = true;
+  bool adapt_box = false;
+  double adapt_rate = 0.3;
+  double tighten_context = 0.1;
+  // TightenToDepth's min_fill: a column (row) belongs to the target when it
+  // holds this fraction of the fullest one's agreeing pixels. Low enough to
+  // keep a person's arms and a carried bag (the ground truth boxes them);
+  // 0.2 cut them off and cost 8 points of success on the suite. Since the
+  // floor's rows are skipped, 0.02 keeps an outstretched arm (0.05 did not:
+  // 10.5 against 8.9 corrections per 100 frames in `effort`); since the
+  // ground is skipped too, 0.01 keeps a tail (6.2 against 6.0).
+  double tighten_min_fill = 0.01;
+  // A candidate (and the reported box) agrees with the target's depth when
+  // depth.min_agreement of its pixels do, or this share of the agreement of
+  // the box the tracker started from (Init or Correct), if that is less: a
+  // person mostly behind a cabinet fills little of the box that bounds what
+  // is visible of them.
+  double min_agreement_share = 0.5;
+  // At each model update the box's size moves depth_scale_rate of the way
+  // to the size the target had at the start (or at its last recovery) times
+  // mu_then / mu_now: a rigid target's size from its depth.
+  bool scale_from_depth = true;
+  double depth_scale_rate = 0.2;
+  // Correct(): a box whose aspect differs from the tracked one's by more
+  // than this factor retrains the SVM from scratch.
+  double max_correction_aspect_change = 1.2;
+
+  bool Check() const;
+};
+
+// The variants by name ("rgb", "rgbd", "rgbocc", "rgbdocc", any case);
+// throws std::invalid_argument for another name.
+BaselineOptions BaselineVariant(const std::string& name);
+
+// What the tracker concluded in the last Update(), for the annotator's
+// depth panel and the inspection views.
+struct BaselineState {
+  bool occluded = false;
+  double occlusion_likelihood = 0.0;  // O_i of the last box
+  DepthGaussian target;
+  DepthGaussian occluder;             // valid while occluded
+  MaybeBox occluder_box;
+  MaybeBox model_box;                 // the box the models track
+  double detector_confidence = 0.0;   // c_d of the chosen candidate
+  double flow_confidence = 0.0;       // c_t
+  int num_candidates = 0;
+};
+
+class BaselineTracker : public Tracker {
+ public:
+  // Throws std::invalid_argument when !options.Check().
+  explicit BaselineTracker(const BaselineOptions& options, std::string name = "rgbdocc");
+
+  std::string Name() const override { return name_; }
+  void Init(const RgbdFrame& frame, const Box& box) override;
+  TrackResult Update(const RgbdFrame& frame) override;
+  // A box: a new positive of the SVM, with hard negatives around it (a
+  // fresh SVM when the target's shape changed by more than
+  // max_correction_aspect_change), and the target's depth refitted as the
+  // whole surface that touches the drawn box's sides
+  // (FitVisibleTargetDepth: the box around a person holds more wall than
+  // person, and the box around a half-hidden animal its occluder); while
+  // occluded, a box under recover_min_area of the target's area only
+  // lets the search go on (a sliver of a target still mostly hidden).
+  // None: the occlusion state, which searches for the target; false (give
+  // up) without occlusion handling or a depth model.
+  bool Correct(const RgbdFrame& frame, const MaybeBox& box) override;
+
+  const BaselineOptions& Options() const { return options_; }
+  const BaselineState& State() const { return state_; }
+
+ private:
+  struct Candidate {
+    Box box;
+    double detector = 0.0;  // c_d
+    double fused = 0.0;     // c
+  };
+
+  TrackResult Track(const RgbdFrame& frame, const cv::Mat& gray);
+  TrackResult SearchWhileOccluded(const RgbdFrame& frame, const cv::Mat& gray);
+  void EnterOcclusion(const RgbdFrame& frame, const Box& box);
+  // Init() and Correct(): tracking starts from box_ and `target` (the
+  // target's area, the scale reference, the per-frame state), not occluded.
+  void StartFrom(const RgbdFrame& frame, const DepthGaussian& target);
+  // The checks of Init(): the box clipped to the image.
+  Box CheckedBox(const RgbdFrame& frame, const Box& box, const char* caller) const;
+  // Takes `followed` as the target's depth model (rescaling box_ by the
+  // depth change)
+  // and, every update_interval calls, the SVM.
+  void UpdateModels(const RgbdFrame& frame, const DepthGaussian& followed);
+  bool HasDepth(const RgbdFrame& frame) const;
+  std::vector<Candidate> SegmentationCandidates(const RgbdFrame& frame,
+                                                const cv::Rect& region) const;
+  TrackResult Output(const Box& box, double confidence) const;
+  // Takes box_ and the target's depth as the reference of scale_from_depth.
+  void SetReference();
+  // The box to report for the tracked `box` (see tighten_output).
+  Box Reported(const RgbdFrame& frame, const Box& box) const;
+
+  BaselineOptions options_;
+  std::string name_;
+  SvmDetector detector_;
+  BaselineState state_;
+  Box box_;                  // the target's box (the models' reference)
+  double target_area_ = 0.0; // area before the occlusion
+  cv::Size2d reference_size_;
+  double reference_depth_mm_ = 0.0;
+  int occluded_frames_ = 0;
+  double extent_sigma_mm_ = 0.0;  // the target's depth spread at Init / Correct
+  double min_agreement_ = 0.0;  // set by StartFrom; see BaselineOptions::min_agreement_share
+  int weak_frames_ = 0;      // consecutive frames of a weak best detection
+  double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
+  int updates_ = 0;
+  cv::Mat previous_gray_;
+  int width_ = 0;
+  int height_ = 0;
+  bool initialised_ = false;
+};
+
+std::unique_ptr<Tracker> CreateBaselineTracker(const std::string& variant);
+
+}  // namespace rgbd::tracking

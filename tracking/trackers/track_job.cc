@@ -1,0 +1,230 @@
+#include "tracking/trackers/track_job.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+
+#include "tracking/core/data_error.h"
+#include "tracking/core/thread_rand.h"
+#include "tracking/io/dataset.h"
+
+namespace rgbd::tracking {
+
+double TrackTiming::Fps() const {
+  return update_seconds > 0.0 ? updates / update_seconds : 0.0;
+}
+
+TrackTiming& TrackTiming::operator+=(const TrackTiming& other) {
+  updates += other.updates;
+  update_seconds += other.update_seconds;
+  return *this;
+}
+
+Box InitBox(const SequenceInfo& info) {
+  if (info.init_box && info.init_box->IsValid()) return *info.init_box;
+  if (!info.ground_truth.empty() && info.ground_truth.front() &&
+      info.ground_truth.front()->IsValid()) {
+    return *info.ground_truth.front();
+  }
+  throw DataError(info.dir.string(),
+                  "no init box: the sequence has no init.txt and no ground-truth box "
+                  "in its first frame");
+}
+
+std::optional<TrackRun> RunTracker(Tracker& tracker,
+                                   Sequence& sequence,
+                                   const ProgressCallback& progress) {
+  TrackRun run;
+  run.tracker = tracker.Name();
+  run.sequence = sequence.Name();
+  const int length = sequence.Length();
+  if (length == 0) return run;
+  const Box init = InitBox(sequence.Info());
+  // OpenCV's legacy trackers draw from rand(): every run starts from the
+  // state of a fresh thread, so its boxes do not depend on what ran before.
+  SeedThreadRand(1);
+  tracker.Init(*sequence.Frame(0), init);
+  run.results.reserve(length);
+  run.results.push_back({init, 1.0});
+  if (progress && !progress(1.0 / length)) return std::nullopt;
+  for (int i = 1; i < length; ++i) {
+    const std::shared_ptr<const RgbdFrame> frame = sequence.Frame(i);
+    const auto start = std::chrono::steady_clock::now();
+    run.results.push_back(tracker.Update(*frame));
+    const auto stop = std::chrono::steady_clock::now();
+    run.timing.updates += 1;
+    run.timing.update_seconds += std::chrono::duration<double>(stop - start).count();
+    if (progress && !progress(static_cast<double>(i + 1) / length)) return std::nullopt;
+  }
+  return run;
+}
+
+// ---- TrackJob ----------------------------------------------------------------
+
+bool TrackJobOptions::Check() const { return !tracker.empty() && !sequence_dir.empty(); }
+
+TrackJob::TrackJob(TrackJobOptions options) : options_(std::move(options)) {}
+
+std::optional<TrackRun> TrackJob::Run(const ProgressCallback& progress) const {
+  if (!options_.Check()) throw std::invalid_argument("TrackJob: invalid options");
+  // The tracker first: a misspelt name is reported before any file is read.
+  std::unique_ptr<Tracker> tracker = CreateTracker(options_.tracker);
+  std::unique_ptr<Sequence> sequence = Sequence::Open(options_.sequence_dir);
+  std::optional<TrackRun> run = RunTracker(*tracker, *sequence, progress);
+  if (run && !options_.results_file.empty()) {
+    if (options_.results_file.has_parent_path()) {
+      std::filesystem::create_directories(options_.results_file.parent_path());
+    }
+    WritePtbResults(options_.results_file, run->results, /*write_confidence=*/true);
+  }
+  return run;
+}
+
+// ---- TrackBatchJob -----------------------------------------------------------
+
+bool TrackBatchOptions::Check() const {
+  return !dataset_dir.empty() && !results_dir.empty() && !trackers.empty() &&
+         num_threads >= 0;
+}
+
+TrackBatchJob::TrackBatchJob(TrackBatchOptions options) : options_(std::move(options)) {}
+
+std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progress) const {
+  if (!options_.Check()) throw std::invalid_argument("TrackBatchJob: invalid options");
+  TrackBatchReport report;
+  std::set<std::string> seen;
+  for (const std::string& name : options_.trackers) {
+    // Creating one checks the name (and gives its canonical spelling).
+    const std::string canonical = CreateTracker(name)->Name();
+    if (!seen.insert(canonical).second) {
+      throw std::invalid_argument("tracker \"" + canonical + "\" is given twice");
+    }
+    report.trackers.push_back(canonical);
+  }
+  const Dataset dataset = ReadDataset(options_.dataset_dir);
+  const int n = static_cast<int>(dataset.sequences.size());
+  for (const DatasetSequence& s : dataset.sequences) report.sequences.push_back(s.name);
+  const int num_trackers = static_cast<int>(report.trackers.size());
+
+  const int threads = std::max(
+      1,
+      std::min(n,
+               options_.num_threads > 0
+                   ? options_.num_threads
+                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+
+  // Shared between the workers and the calling thread, under `mutex`.
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<double> fraction(n, 0.0);  // of each sequence, over its trackers
+  // [sequence][tracker], summed in a fixed order at the end.
+  std::vector<std::vector<TrackTiming>> timings(n, std::vector<TrackTiming>(num_trackers));
+  bool updated = false;
+  int finished = 0;
+  std::exception_ptr error;
+  std::atomic<bool> stop{false};
+  std::atomic<int> next{0};
+
+  auto work = [&](int s) {
+    const DatasetSequence& entry = dataset.sequences[s];
+    // Each worker its own Sequence: its cache and prefetcher serve only it.
+    std::unique_ptr<Sequence> sequence = Sequence::Open(entry.dir);
+    for (int t = 0; t < num_trackers && !stop; ++t) {
+      std::unique_ptr<Tracker> tracker = CreateTracker(report.trackers[t]);
+      const std::optional<TrackRun> run =
+          RunTracker(*tracker, *sequence, [&](double done) {
+            {
+              std::lock_guard<std::mutex> lock(mutex);
+              fraction[s] = (t + done) / num_trackers;
+              updated = true;
+            }
+            changed.notify_one();
+            return !stop;
+          });
+      if (!run) return;
+      const std::filesystem::path file =
+          ResultsFile(options_.results_dir, report.trackers[t], entry.name);
+      std::filesystem::create_directories(file.parent_path());
+      WritePtbResults(file, run->results, /*write_confidence=*/true);
+      std::lock_guard<std::mutex> lock(mutex);
+      timings[s][t] = run->timing;
+      fraction[s] = (t + 1.0) / num_trackers;
+      updated = true;
+    }
+  };
+
+  std::vector<std::thread> workers;
+  workers.reserve(threads);
+  for (int w = 0; w < threads; ++w) {
+    workers.emplace_back([&] {
+      while (!stop) {
+        const int s = next++;
+        if (s >= n) break;
+        try {
+          work(s);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!error) error = std::current_exception();
+          stop = true;
+        }
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++finished;
+      }
+      changed.notify_one();
+    });
+  }
+
+  bool cancelled = false;
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      changed.wait(lock, [&] { return updated || finished == threads; });
+      if (updated && !stop) {
+        updated = false;
+        const double done = std::accumulate(fraction.begin(), fraction.end(), 0.0) / n;
+        // The callback runs without the lock, so that workers go on meanwhile.
+        lock.unlock();
+        bool go_on = false;
+        try {
+          go_on = !progress || progress(std::min(1.0, done));
+        } catch (...) {
+          // Rethrown after the workers have stopped and joined.
+          lock.lock();
+          if (!error) error = std::current_exception();
+          lock.unlock();
+        }
+        lock.lock();
+        if (!go_on) {
+          cancelled = true;
+          stop = true;
+        }
+      }
+      updated = false;
+      if (finished == threads) break;
+    }
+  }
+  for (std::thread& worker : workers) worker.join();
+  if (error) std::rethrow_exception(error);
+  if (cancelled) return std::nullopt;
+
+  report.timings.assign(num_trackers, TrackTiming{});
+  for (int s = 0; s < n; ++s) {
+    for (int t = 0; t < num_trackers; ++t) {
+      report.timings[t] += timings[s][t];
+      report.overall += timings[s][t];
+    }
+  }
+  return report;
+}
+
+}  // namespace rgbd::tracking

@@ -1,0 +1,122 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tracking/core/progress.h"
+#include "tracking/io/ptb_format.h"
+#include "tracking/io/sequence.h"
+#include "tracking/trackers/tracker.h"
+
+namespace rgbd::tracking {
+
+// Running trackers over sequences (`rgbdtrack track`): one tracker over one
+// sequence, or several trackers over every sequence of a dataset, in
+// parallel, writing PTB results files RESDIR/<tracker>/<seq>.txt with the
+// confidence as 6th column.
+
+// Speed of a run. Only Update() calls are timed (steady_clock), not frame
+// loading nor Init, so that the figure is the tracker's and not the disk's.
+struct TrackTiming {
+  int updates = 0;
+  double update_seconds = 0.0;
+
+  // updates / update_seconds; 0 when nothing was timed.
+  double Fps() const;
+  TrackTiming& operator+=(const TrackTiming& other);
+};
+
+struct TrackRun {
+  std::string tracker;
+  std::string sequence;
+  // One per frame; frame 0 is the init box with confidence 1.
+  std::vector<TrackResult> results;
+  TrackTiming timing;
+};
+
+// The box a tracker starts from: init.txt, else the first ground-truth row
+// (ReadPtbSequence already falls back to it). Throws DataError naming the
+// sequence folder when there is none.
+Box InitBox(const SequenceInfo& info);
+
+// Runs `tracker` over `sequence` from its init box. `progress` is called
+// after each frame with the fraction done; returning false cancels and
+// RunTracker returns none. Throws DataError for an unreadable frame or a
+// missing init box, std::invalid_argument when the tracker refuses the box.
+std::optional<TrackRun> RunTracker(Tracker& tracker,
+                                   Sequence& sequence,
+                                   const ProgressCallback& progress = {});
+
+struct TrackJobOptions {
+  // A name of TrackerNames(), any case.
+  std::string tracker;
+  // A sequence folder (PTB, or another format Sequence::Open reads).
+  std::filesystem::path sequence_dir;
+  // The PTB results file; empty: not written.
+  std::filesystem::path results_file;
+
+  // Non-empty tracker and sequence_dir.
+  bool Check() const;
+};
+
+// One tracker over one sequence.
+class TrackJob {
+ public:
+  explicit TrackJob(TrackJobOptions options);
+
+  // Throws std::invalid_argument for failed Check() or an unknown tracker,
+  // DataError for a bad sequence; none when cancelled (no file written).
+  std::optional<TrackRun> Run(const ProgressCallback& progress = {}) const;
+
+ private:
+  TrackJobOptions options_;
+};
+
+struct TrackBatchOptions {
+  // DIR/<seq>/ and a manifest (see ReadDataset).
+  std::filesystem::path dataset_dir;
+  // Names of TrackerNames(), any case; results go under their lower-case
+  // name.
+  std::vector<std::string> trackers;
+  // RESDIR: RESDIR/<tracker>/<seq>.txt.
+  std::filesystem::path results_dir;
+  // Sequences run in parallel, each thread with its own tracker instances
+  // and its own Sequence (frames are not shared between threads); 0: one
+  // per core.
+  int num_threads = 1;
+
+  // Non-empty folders and trackers, num_threads >= 0.
+  bool Check() const;
+};
+
+struct TrackBatchReport {
+  // Lower-case tracker names, in the order given.
+  std::vector<std::string> trackers;
+  // Aligned with `trackers`: the timing summed over the sequences.
+  std::vector<TrackTiming> timings;
+  // Over every tracker and sequence: the overall fps.
+  TrackTiming overall;
+  // Names of the sequences, in dataset order.
+  std::vector<std::string> sequences;
+};
+
+// Several trackers over every sequence of a dataset.
+class TrackBatchJob {
+ public:
+  explicit TrackBatchJob(TrackBatchOptions options);
+
+  // `progress` is called on the calling thread (never on a worker) with the
+  // fraction of frames done over all sequences and trackers; returning false
+  // stops the workers after their current frame and Run returns none (files
+  // already written stay). Throws std::invalid_argument for failed Check(),
+  // an unknown or repeated tracker; DataError for a bad dataset or
+  // sequence (the first error of any worker stops the others).
+  std::optional<TrackBatchReport> Run(const ProgressCallback& progress = {}) const;
+
+ private:
+  TrackBatchOptions options_;
+};
+
+}  // namespace rgbd::tracking
