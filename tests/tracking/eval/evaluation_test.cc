@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "tracking/core/logging.h"
+#include "tracking/io/dataset.h"
 
 namespace rgbd::tracking {
 namespace {
