@@ -1,7 +1,16 @@
 # Synthetic RGBD scenes with exact ground truth, and the built-in suite.
 add_library(rgbd_tracking_synth
+  synth_actor.cc
+  synth_camera_trajectory.cc
+  synth_look.cc
+  synth_occluders.cc
+  synth_primitives.cc
   synth_render.cc
+  synth_room.cc
   synth_scene.cc
+  synth_sensor.cc
+  synth_sequence.cc
+  synth_spec.cc
   synth_suite.cc
 )
 target_link_libraries(rgbd_tracking_synth
