@@ -1,10 +1,11 @@
-# Types (box, frame, camera), errors, logging, progress, text parsing, the
-# per-thread random generator and the depth colour map.
+# Types (box, frame, camera), errors, logging, progress, the worker pool,
+# text parsing, the per-thread random generator and the depth colour map.
 add_library(rgbd_tracking_core
   box.cc
   data_error.cc
   depth_colormap.cc
   logging.cc
+  parallel_for.cc
   text_io.cc
   thread_rand.cc
 )
@@ -15,5 +16,6 @@ target_link_libraries(rgbd_tracking_core
     Eigen3::Eigen
   PRIVATE
     spdlog::spdlog
+    Threads::Threads
 )
 target_include_directories(rgbd_tracking_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -9,5 +9,4 @@ target_link_libraries(rgbd_tracking_eval
     rgbd_tracking_io
   PRIVATE
     nlohmann_json::nlohmann_json
-    Threads::Threads
 )

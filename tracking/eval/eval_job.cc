@@ -1,26 +1,22 @@
 #include "tracking/eval/eval_job.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <exception>
 #include <functional>
 #include <iomanip>
 #include <limits>
-#include <mutex>
 #include <numeric>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "tracking/core/data_error.h"
 #include "tracking/core/logging.h"
+#include "tracking/core/parallel_for.h"
 #include "tracking/core/text_io.h"
 
 namespace rgbd::tracking {
@@ -32,79 +28,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Names the file format, so that a merge refuses other JSON files.
 constexpr const char* kReportFormat = "rgbdtrack-eval";
 constexpr int kReportVersion = 1;
-
-// Runs work(i) for i in [0, n) on up to `threads` threads. After each item,
-// on_done(items done) is called on the calling thread (so that a GUI's
-// callback never runs on a worker); when it returns false the workers stop
-// after their current item and ParallelFor returns false. The first exception
-// of a worker stops the others and is rethrown here.
-bool ParallelFor(int n,
-                 int threads,
-                 const std::function<void(int)>& work,
-                 const std::function<bool(int)>& on_done) {
-  if (n <= 0) return true;
-  threads = std::max(1, std::min(threads, n));
-  if (threads == 1) {
-    for (int i = 0; i < n; ++i) {
-      work(i);
-      if (!on_done(i + 1)) return false;
-    }
-    return true;
-  }
-  std::atomic<int> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::condition_variable changed;
-  int done = 0;
-  int finished = 0;
-  std::exception_ptr error;
-  std::vector<std::thread> workers;
-  workers.reserve(threads);
-  for (int t = 0; t < threads; ++t) {
-    workers.emplace_back([&] {
-      while (!stop) {
-        const int i = next++;
-        if (i >= n) break;
-        try {
-          work(i);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!error) error = std::current_exception();
-          stop = true;
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        changed.notify_one();
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      ++finished;
-      changed.notify_one();
-    });
-  }
-  bool cancelled = false;
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    int reported = 0;
-    for (;;) {
-      changed.wait(lock, [&] { return done > reported || finished == threads; });
-      const bool advanced = done > reported;
-      reported = done;
-      if (advanced && !stop) {
-        lock.unlock();
-        const bool go_on = on_done(reported);
-        lock.lock();
-        if (!go_on) {
-          cancelled = true;
-          stop = true;
-        }
-      }
-      if (finished == threads) break;
-    }
-  }
-  for (std::thread& worker : workers) worker.join();
-  if (error) std::rethrow_exception(error);
-  return !cancelled;
-}
 
 ordered_json Number(double value) {
   if (!std::isfinite(value)) return nullptr;
@@ -363,22 +286,26 @@ std::optional<EvalReport> EvalJob::Run(const ProgressCallback& progress) const {
     }
   }
 
-  const int threads =
-      options_.num_threads > 0
-          ? options_.num_threads
-          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // Reading a ground truth costs about as much as reading a results file.
   const double total = static_cast<double>(num_sequences) * (1 + num_trackers);
-  const auto report_progress = [&](int done) {
-    return !progress || progress(done / total);
+  // Each step's fraction, placed in the whole: `before` items already done,
+  // `items` in this step.
+  const auto step_progress = [&](double before, double items) -> ProgressCallback {
+    if (!progress) return {};
+    return [&progress, before, items, total](double f) {
+      return progress((before + f * items) / total);
+    };
   };
 
   std::vector<std::vector<MaybeBox>> truth(num_sequences);
   const bool read = ParallelFor(
       num_sequences,
-      threads,
-      [&](int s) { truth[s] = ReadGroundTruth(dataset.dir / report.sequences[s].name); },
-      report_progress);
+      options_.num_threads,
+      [&](int s, const ItemProgress&) {
+        truth[s] = ReadGroundTruth(dataset.dir / report.sequences[s].name);
+        return true;
+      },
+      step_progress(0.0, num_sequences));
   if (!read) return std::nullopt;
 
   report.trackers.resize(num_trackers);
@@ -388,8 +315,8 @@ std::optional<EvalReport> EvalJob::Run(const ProgressCallback& progress) const {
   }
   const bool evaluated = ParallelFor(
       num_sequences * num_trackers,
-      threads,
-      [&](int item) {
+      options_.num_threads,
+      [&](int item, const ItemProgress&) {
         const int t = item / num_sequences;
         const int s = item % num_sequences;
         const auto file =
@@ -403,8 +330,9 @@ std::optional<EvalReport> EvalJob::Run(const ProgressCallback& progress) const {
           evaluation.missing_results = true;
         }
         evaluation.frames = ScoreFrames(results, truth[s], file.string());
+        return true;
       },
-      [&](int done) { return report_progress(num_sequences + done); });
+      step_progress(num_sequences, static_cast<double>(num_sequences) * num_trackers));
   if (!evaluated) return std::nullopt;
   Summarize(&report);
   return report;

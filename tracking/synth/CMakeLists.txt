@@ -7,6 +7,4 @@ add_library(rgbd_tracking_synth
 target_link_libraries(rgbd_tracking_synth
   PUBLIC
     rgbd_tracking_io
-  PRIVATE
-    Threads::Threads
 )

@@ -1,16 +1,13 @@
 #include "tracking/synth/synth_suite.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
+#include "tracking/core/parallel_for.h"
 #include "tracking/io/dataset.h"
 
 namespace rgbd::tracking {
@@ -409,7 +406,8 @@ std::optional<std::vector<SynthSequenceSummary>> WriteSynthDataset(
     int threads,
     const ProgressCallback& progress) {
   std::set<std::string> names;
-  long long total_frames = 0;
+  // Progress counts frames, so that a long sequence weighs more.
+  std::vector<double> frames;
   for (const SynthSpec& s : specs) {
     if (!s.Check())
       throw std::invalid_argument("synthetic dataset: invalid spec '" + s.name + "'");
@@ -417,55 +415,21 @@ std::optional<std::vector<SynthSequenceSummary>> WriteSynthDataset(
       throw std::invalid_argument("synthetic dataset: sequence name '" + s.name +
                                   "' used twice");
     }
-    total_frames += s.num_frames;
+    frames.push_back(s.num_frames);
   }
   std::filesystem::create_directories(dir);
-  const size_t n = specs.size();
-  const int workers = static_cast<int>(std::clamp<size_t>(
-      static_cast<size_t>(std::max(threads, 1)), 1, std::max<size_t>(n, 1)));
-
-  std::mutex mutex;  // guards done, error and the calls to `progress`
-  std::vector<double> done(n, 0.0);
-  std::exception_ptr error;
-  std::atomic<bool> cancel{false};
-  std::atomic<size_t> next{0};
+  const int n = static_cast<int>(specs.size());
   std::vector<std::optional<SynthSequenceSummary>> results(n);
-
-  auto report = [&](size_t k, double fraction) {
-    if (cancel) return false;
-    std::lock_guard<std::mutex> lock(mutex);
-    done[k] = fraction * specs[k].num_frames;
-    if (progress) {
-      double sum = 0.0;
-      for (const double v : done) sum += v;
-      if (!progress(sum / static_cast<double>(std::max(1LL, total_frames))))
-        cancel = true;
-    }
-    return !cancel;
-  };
-  auto work = [&] {
-    for (;;) {
-      if (cancel) return;
-      const size_t k = next++;
-      if (k >= n) return;
-      try {
-        results[k] = WriteSynthSequence(specs[k],
-                                        dir / specs[k].name,
-                                        [&report, k](double f) { return report(k, f); });
-        if (!results[k]) cancel = true;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        cancel = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < workers; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (cancel) return std::nullopt;
+  const bool finished = ParallelFor(
+      n,
+      std::max(threads, 1),
+      [&](int k, const ItemProgress& sequence_progress) {
+        results[k] = WriteSynthSequence(specs[k], dir / specs[k].name, sequence_progress);
+        return results[k].has_value();
+      },
+      progress,
+      frames);
+  if (!finished) return std::nullopt;
 
   std::vector<SynthSequenceSummary> summaries;
   std::vector<ManifestEntry> entries;

@@ -33,7 +33,7 @@ SynthSpec RandomSpec(uint64_t seed);
 // Writes every spec to dir/<spec.name>/ (WriteSynthSequence) with `threads`
 // sequences rendered at once, then dir/manifest.json with the measured
 // categories, in the order of `specs`. Progress is the fraction of all
-// frames written, reported from one thread at a time; returning false
+// frames written, reported on the calling thread; returning false
 // cancels (running sequences stop at their next frame and are removed,
 // finished ones stay, no manifest is written) and the result is
 // std::nullopt.

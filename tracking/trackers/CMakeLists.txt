@@ -18,7 +18,6 @@ target_link_libraries(rgbd_tracking_trackers
   PRIVATE
     opencv_tracking
     opencv_video
-    Threads::Threads
     rgbd::vlfeat
     rgbd::liblinear
 )

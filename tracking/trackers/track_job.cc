@@ -1,18 +1,12 @@
 #include "tracking/trackers/track_job.h"
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <numeric>
 #include <set>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 #include "tracking/core/data_error.h"
+#include "tracking/core/parallel_for.h"
 #include "tracking/core/thread_rand.h"
 #include "tracking/io/dataset.h"
 
@@ -113,109 +107,34 @@ std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progr
   const int n = static_cast<int>(dataset.sequences.size());
   for (const DatasetSequence& s : dataset.sequences) report.sequences.push_back(s.name);
   const int num_trackers = static_cast<int>(report.trackers.size());
-
-  const int threads = std::max(
-      1,
-      std::min(n,
-               options_.num_threads > 0
-                   ? options_.num_threads
-                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
-
-  // Shared between the workers and the calling thread, under `mutex`.
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<double> fraction(n, 0.0);  // of each sequence, over its trackers
   // [sequence][tracker], summed in a fixed order at the end.
   std::vector<std::vector<TrackTiming>> timings(n, std::vector<TrackTiming>(num_trackers));
-  bool updated = false;
-  int finished = 0;
-  std::exception_ptr error;
-  std::atomic<bool> stop{false};
-  std::atomic<int> next{0};
-
-  auto work = [&](int s) {
-    const DatasetSequence& entry = dataset.sequences[s];
-    // Each worker its own Sequence: its cache and prefetcher serve only it.
-    std::unique_ptr<Sequence> sequence = Sequence::Open(entry.dir);
-    for (int t = 0; t < num_trackers && !stop; ++t) {
-      std::unique_ptr<Tracker> tracker = CreateTracker(report.trackers[t]);
-      const std::optional<TrackRun> run =
-          RunTracker(*tracker, *sequence, [&](double done) {
-            {
-              std::lock_guard<std::mutex> lock(mutex);
-              fraction[s] = (t + done) / num_trackers;
-              updated = true;
-            }
-            changed.notify_one();
-            return !stop;
-          });
-      if (!run) return;
-      const std::filesystem::path file =
-          ResultsFile(options_.results_dir, report.trackers[t], entry.name);
-      std::filesystem::create_directories(file.parent_path());
-      WritePtbResults(file, run->results, /*write_confidence=*/true);
-      std::lock_guard<std::mutex> lock(mutex);
-      timings[s][t] = run->timing;
-      fraction[s] = (t + 1.0) / num_trackers;
-      updated = true;
-    }
-  };
-
-  std::vector<std::thread> workers;
-  workers.reserve(threads);
-  for (int w = 0; w < threads; ++w) {
-    workers.emplace_back([&] {
-      while (!stop) {
-        const int s = next++;
-        if (s >= n) break;
-        try {
-          work(s);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!error) error = std::current_exception();
-          stop = true;
+  const bool finished = ParallelFor(
+      n,
+      options_.num_threads,
+      [&](int s, const ItemProgress& sequence_progress) {
+        const DatasetSequence& entry = dataset.sequences[s];
+        // Each worker its own Sequence: its cache and prefetcher serve only it.
+        std::unique_ptr<Sequence> sequence = Sequence::Open(entry.dir);
+        for (int t = 0; t < num_trackers; ++t) {
+          // Also tells whether the job was cancelled before the next tracker.
+          if (!sequence_progress(static_cast<double>(t) / num_trackers)) return false;
+          std::unique_ptr<Tracker> tracker = CreateTracker(report.trackers[t]);
+          const std::optional<TrackRun> run =
+              RunTracker(*tracker, *sequence, [&](double done) {
+                return sequence_progress((t + done) / num_trackers);
+              });
+          if (!run) return false;
+          const std::filesystem::path file =
+              ResultsFile(options_.results_dir, report.trackers[t], entry.name);
+          std::filesystem::create_directories(file.parent_path());
+          WritePtbResults(file, run->results, /*write_confidence=*/true);
+          timings[s][t] = run->timing;
         }
-      }
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        ++finished;
-      }
-      changed.notify_one();
-    });
-  }
-
-  bool cancelled = false;
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    for (;;) {
-      changed.wait(lock, [&] { return updated || finished == threads; });
-      if (updated && !stop) {
-        updated = false;
-        const double done = std::accumulate(fraction.begin(), fraction.end(), 0.0) / n;
-        // The callback runs without the lock, so that workers go on meanwhile.
-        lock.unlock();
-        bool go_on = false;
-        try {
-          go_on = !progress || progress(std::min(1.0, done));
-        } catch (...) {
-          // Rethrown after the workers have stopped and joined.
-          lock.lock();
-          if (!error) error = std::current_exception();
-          lock.unlock();
-        }
-        lock.lock();
-        if (!go_on) {
-          cancelled = true;
-          stop = true;
-        }
-      }
-      updated = false;
-      if (finished == threads) break;
-    }
-  }
-  for (std::thread& worker : workers) worker.join();
-  if (error) std::rethrow_exception(error);
-  if (cancelled) return std::nullopt;
+        return true;
+      },
+      progress);
+  if (!finished) return std::nullopt;
 
   report.timings.assign(num_trackers, TrackTiming{});
   for (int s = 0; s < n; ++s) {

@@ -4,6 +4,7 @@ foreach(name
     data_error
     depth_colormap
     logging
+    parallel_for
     text_io
     thread_rand
   )
