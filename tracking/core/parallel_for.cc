@@ -43,17 +43,7 @@ class Loop {
       const int i = next_++;
       if (i >= n_) return;
       const ItemProgress item_progress = [this, i](double f) { return Report(i, f); };
-      bool go_on = false;
-      try {
-        go_on = work_(i, item_progress);
-      } catch (...) {
-        Fail(std::current_exception());
-        return;
-      }
-      if (!go_on) {
-        Stop();
-        return;
-      }
+      if (!GoOn([&] { return work_(i, item_progress); })) return;
       Report(i, 1.0);
     }
   }
@@ -95,17 +85,7 @@ class Loop {
       if (stop_) return;
     }
     for (const double value : values) {
-      bool go_on = false;
-      try {
-        go_on = progress_(value);
-      } catch (...) {
-        Fail(std::current_exception());
-        return;
-      }
-      if (!go_on) {
-        Stop();
-        return;
-      }
+      if (!GoOn([&] { return progress_(value); })) return;
       if (stop_) return;  // an item failed or cancelled meanwhile
     }
   }
@@ -138,6 +118,21 @@ class Loop {
       }
       return;
     }
+  }
+
+  // Calls an item or the progress callback: its false or its exception stops
+  // the loop.
+  template <typename Call>
+  bool GoOn(const Call& call) {
+    bool go_on = false;
+    try {
+      go_on = call();
+    } catch (...) {
+      Fail(std::current_exception());
+      return false;
+    }
+    if (!go_on) Stop();
+    return go_on;
   }
 
   void Fail(std::exception_ptr error) {
@@ -213,7 +208,13 @@ bool ParallelFor(int n,
       loop.AddWorker();
       try {
         workers.emplace_back([&loop] {
-          loop.Work();
+          try {
+            loop.Work();
+          } catch (...) {
+            // Not from an item (those are caught in Work) but, say, bad_alloc:
+            // still no exception may leave the thread.
+            loop.Fail(std::current_exception());
+          }
           loop.RemoveWorker();
         });
       } catch (...) {

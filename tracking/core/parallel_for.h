@@ -7,8 +7,9 @@
 
 namespace rgbd::tracking {
 
-// An item's own progress, the fraction of it done in [0, 1]. Returns false
-// once the loop is cancelled or has failed: the item should then stop.
+// An item's own progress, the fraction of it done in [0, 1]; valid while its
+// item runs. Returns false once the loop is cancelled or has failed: the
+// item should then stop.
 using ItemProgress = std::function<bool(double fraction)>;
 
 // One item of ParallelFor. Returns false to cancel the whole loop.

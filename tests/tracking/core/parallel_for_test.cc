@@ -164,6 +164,8 @@ TEST(ParallelForTest, WeightsScaleTheItems) {
 }
 
 TEST(ParallelForTest, CancelFromTheProgressCallback) {
+  // The third call cancels. On workers every item holds until it is told,
+  // so no item can finish before the cancel and let another one start.
   for (const int threads : {1, 2, 8}) {
     const int n = 200;
     std::atomic<int> started{0};
@@ -171,18 +173,21 @@ TEST(ParallelForTest, CancelFromTheProgressCallback) {
     const bool finished = ParallelFor(
         n,
         threads,
-        [&](int, const ItemProgress&) {
+        [&](int, const ItemProgress& progress) {
           ++started;
-          std::this_thread::sleep_for(milliseconds(1));
+          if (!progress(0.25) || !progress(0.5)) return true;
+          if (threads > 1) {
+            EXPECT_TRUE(WaitFor([&] { return !progress(0.5); }));
+          }
           return true;
         },
         [&](double) { return ++calls < 3; });
     EXPECT_FALSE(finished) << threads << " threads";
     EXPECT_EQ(calls, 3) << "no call after the one that returned false";
     if (threads == 1) {
-      EXPECT_EQ(started, 3);
+      EXPECT_EQ(started, 1) << "two fractions and the finish of item 0";
     } else {
-      EXPECT_LT(started, n) << threads << " threads: no new item after the cancel";
+      EXPECT_LE(started, threads) << "no new item after the cancel";
     }
   }
 }
@@ -204,21 +209,24 @@ TEST(ParallelForTest, CancelReachesARunningItem) {
 }
 
 TEST(ParallelForTest, CancelFromAnItem) {
+  // Item 0 cancels; the others hold until they are told.
   for (const int threads : {1, 2, 8}) {
     const int n = 200;
     std::atomic<int> started{0};
-    const bool finished = ParallelFor(n, threads, [&](int i, const ItemProgress&) {
+    std::atomic<int> told{0};
+    const bool finished = ParallelFor(n, threads, [&](int i, const ItemProgress& progress) {
       ++started;
-      if (i == 5) return false;
-      std::this_thread::sleep_for(milliseconds(1));
+      if (i == 0) return false;
+      if (WaitFor([&] { return !progress(0.5); })) ++told;
       return true;
     });
     EXPECT_FALSE(finished) << threads << " threads";
     if (threads == 1) {
-      EXPECT_EQ(started, 6);
+      EXPECT_EQ(started, 1);
     } else {
-      EXPECT_LT(started, n) << threads << " threads";
+      EXPECT_LE(started, threads) << "no new item after the cancel";
     }
+    EXPECT_EQ(told, started - 1) << "every running item is told";
   }
 }
 
@@ -262,7 +270,12 @@ TEST(ParallelForTest, AThrowingProgressCallbackIsRethrownAfterTheWorkersJoin) {
             ++running;
             ++started;
             if (!progress(0.5)) ++refused;
-            std::this_thread::sleep_for(milliseconds(5));
+            // Holds until the loop has stopped, then lingers: a ParallelFor
+            // that does not wait for its workers returns before this ends.
+            if (threads > 1) {
+            EXPECT_TRUE(WaitFor([&] { return !progress(0.5); }));
+          }
+            std::this_thread::sleep_for(milliseconds(20));
             --running;
             return true;
           },
@@ -276,7 +289,7 @@ TEST(ParallelForTest, AThrowingProgressCallbackIsRethrownAfterTheWorkersJoin) {
     }
     EXPECT_EQ(calls, 1) << threads << " threads";
     EXPECT_EQ(running, 0) << "every started item has returned";
-    EXPECT_LT(started, 50);
+    EXPECT_LE(started, threads) << "no new item after the exception";
     if (threads == 1) {
       EXPECT_EQ(refused, 1) << "the item is told at once";
     }
