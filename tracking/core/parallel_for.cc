@@ -193,7 +193,8 @@ bool ParallelFor(int n,
     throw std::invalid_argument("ParallelFor: a weight is negative or NaN");
   }
   if (n <= 0) return true;
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 0)
+    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, n);
 
   Loop loop(n, work, progress, weights);

@@ -2,8 +2,6 @@
 // fractions of running items, cancel from either side, first error kept.
 #include "tracking/core/parallel_for.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -14,22 +12,30 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 namespace rgbd::tracking {
 namespace {
 
 using std::chrono::milliseconds;
 
-// Waits until `done()` or a few seconds have passed (a broken ParallelFor
-// then fails the test instead of hanging it).
-template <typename Done>
-bool WaitFor(Done done) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(milliseconds(1));
+// Waits until `done()`, for a few seconds at most over all its calls: a
+// broken ParallelFor then fails the test instead of hanging it.
+class Waiter {
+ public:
+  template <typename Done>
+  bool operator()(Done done) const {
+    while (!done()) {
+      if (std::chrono::steady_clock::now() > deadline_) return false;
+      std::this_thread::sleep_for(milliseconds(1));
+    }
+    return true;
   }
-  return true;
-}
+
+ private:
+  const std::chrono::steady_clock::time_point deadline_ =
+      std::chrono::steady_clock::now() + std::chrono::seconds(5);
+};
 
 TEST(ParallelForTest, EveryItemRunsExactlyOnce) {
   for (const int n : {0, 1, 2, 7, 100}) {
@@ -47,7 +53,8 @@ TEST(ParallelForTest, EveryItemRunsExactlyOnce) {
           [&](double) { return ++calls > 0; });
       EXPECT_TRUE(finished) << n << " items, " << threads << " threads";
       for (int i = 0; i < n; ++i) {
-        EXPECT_EQ(runs[i], 1) << "item " << i << " of " << n << ", " << threads << " threads";
+        EXPECT_EQ(runs[i], 1) << "item " << i << " of " << n << ", " << threads
+                              << " threads";
       }
       // At least once per finished item; none for no item.
       EXPECT_EQ(calls, n) << n << " items, " << threads << " threads";
@@ -67,7 +74,8 @@ TEST(ParallelForTest, ThreadsAreClampedAndOneRunsInline) {
         ids.insert(std::this_thread::get_id());
         return true;
       });
-      EXPECT_LE(static_cast<int>(ids.size()), std::min(threads, n)) << threads << " " << n;
+      EXPECT_LE(static_cast<int>(ids.size()), std::min(threads, n))
+          << threads << " " << n;
       if (threads == 1) {
         EXPECT_EQ(ids, std::set<std::thread::id>{caller});
       } else {
@@ -115,6 +123,7 @@ TEST(ParallelForTest, ProgressIncludesTheFractionsOfRunningItems) {
   // Both items report half and wait until that shows: the overall progress
   // must reach 0.25 and 0.5 while neither has finished.
   for (const int threads : {1, 2}) {
+    const Waiter wait;
     std::atomic<bool> seen_half{false};
     std::atomic<int> finished{0};
     std::vector<std::pair<double, int>> values;
@@ -123,7 +132,7 @@ TEST(ParallelForTest, ProgressIncludesTheFractionsOfRunningItems) {
         threads,
         [&](int, const ItemProgress& progress) {
           progress(0.5);
-          if (threads > 1) WaitFor([&] { return seen_half.load(); });
+          if (threads > 1) wait([&] { return seen_half.load(); });
           ++finished;
           return true;
         },
@@ -134,8 +143,9 @@ TEST(ParallelForTest, ProgressIncludesTheFractionsOfRunningItems) {
         });
     if (threads == 1) {
       // In order: half of item 0, item 0 done, half of item 1, all done.
-      EXPECT_EQ(values, (std::vector<std::pair<double, int>>{
-                            {0.25, 0}, {0.5, 1}, {0.75, 1}, {1.0, 2}}));
+      EXPECT_EQ(values,
+                (std::vector<std::pair<double, int>>{
+                    {0.25, 0}, {0.5, 1}, {0.75, 1}, {1.0, 2}}));
     } else {
       ASSERT_GE(values.size(), 2u);
       EXPECT_EQ(values[0], std::make_pair(0.25, 0));
@@ -167,6 +177,7 @@ TEST(ParallelForTest, CancelFromTheProgressCallback) {
   // The third call cancels. On workers every item holds until it is told,
   // so no item can finish before the cancel and let another one start.
   for (const int threads : {1, 2, 8}) {
+    const Waiter wait;
     const int n = 200;
     std::atomic<int> started{0};
     int calls = 0;
@@ -177,7 +188,7 @@ TEST(ParallelForTest, CancelFromTheProgressCallback) {
           ++started;
           if (!progress(0.25) || !progress(0.5)) return true;
           if (threads > 1) {
-            EXPECT_TRUE(WaitFor([&] { return !progress(0.5); }));
+            EXPECT_TRUE(wait([&] { return !progress(0.5); }));
           }
           return true;
         },
@@ -194,13 +205,14 @@ TEST(ParallelForTest, CancelFromTheProgressCallback) {
 
 TEST(ParallelForTest, CancelReachesARunningItem) {
   // Item 0 reports until told to stop; item 1 cancels through the callback.
+  const Waiter wait;
   std::atomic<bool> told{false};
   const bool finished = ParallelFor(
       2,
       2,
       [&](int i, const ItemProgress& progress) {
         if (i == 1) return true;
-        told = WaitFor([&] { return !progress(0.1); });
+        told = wait([&] { return !progress(0.1); });
         return false;
       },
       [&](double f) { return f < 0.5; });
@@ -211,15 +223,17 @@ TEST(ParallelForTest, CancelReachesARunningItem) {
 TEST(ParallelForTest, CancelFromAnItem) {
   // Item 0 cancels; the others hold until they are told.
   for (const int threads : {1, 2, 8}) {
+    const Waiter wait;
     const int n = 200;
     std::atomic<int> started{0};
     std::atomic<int> told{0};
-    const bool finished = ParallelFor(n, threads, [&](int i, const ItemProgress& progress) {
-      ++started;
-      if (i == 0) return false;
-      if (WaitFor([&] { return !progress(0.5); })) ++told;
-      return true;
-    });
+    const bool finished =
+        ParallelFor(n, threads, [&](int i, const ItemProgress& progress) {
+          ++started;
+          if (i == 0) return false;
+          if (wait([&] { return !progress(0.5); })) ++told;
+          return true;
+        });
     EXPECT_FALSE(finished) << threads << " threads";
     if (threads == 1) {
       EXPECT_EQ(started, 1);
@@ -232,6 +246,7 @@ TEST(ParallelForTest, CancelFromAnItem) {
 
 TEST(ParallelForTest, TheFirstOfSeveralExceptionsIsRethrown) {
   for (const int threads : {1, 2, 4}) {
+    const Waiter wait;
     const int running = std::min(threads, 4);
     std::atomic<int> started{0};
     std::atomic<int> thrown{0};
@@ -240,10 +255,10 @@ TEST(ParallelForTest, TheFirstOfSeveralExceptionsIsRethrown) {
         ++started;
         if (i == 0) {
           // Once every worker holds an item, so that several throw.
-          EXPECT_TRUE(WaitFor([&] { return started == running; }));
+          EXPECT_TRUE(wait([&] { return started == running; }));
         } else {
           // Throw only once the loop has stopped for item 0's exception.
-          EXPECT_TRUE(WaitFor([&] { return !progress(0.1); }));
+          EXPECT_TRUE(wait([&] { return !progress(0.1); }));
         }
         ++thrown;
         throw std::runtime_error("item " + std::to_string(i));
@@ -258,6 +273,7 @@ TEST(ParallelForTest, TheFirstOfSeveralExceptionsIsRethrown) {
 
 TEST(ParallelForTest, AThrowingProgressCallbackIsRethrownAfterTheWorkersJoin) {
   for (const int threads : {1, 2, 8}) {
+    const Waiter wait;
     std::atomic<int> running{0};
     std::atomic<int> started{0};
     std::atomic<int> refused{0};
@@ -273,8 +289,8 @@ TEST(ParallelForTest, AThrowingProgressCallbackIsRethrownAfterTheWorkersJoin) {
             // Holds until the loop has stopped, then lingers: a ParallelFor
             // that does not wait for its workers returns before this ends.
             if (threads > 1) {
-            EXPECT_TRUE(WaitFor([&] { return !progress(0.5); }));
-          }
+              EXPECT_TRUE(wait([&] { return !progress(0.5); }));
+            }
             std::this_thread::sleep_for(milliseconds(20));
             --running;
             return true;
