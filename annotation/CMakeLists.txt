@@ -8,5 +8,6 @@ add_library(rgbd_annotation
   effort.cc
   timeline.cc
   review.cc
+  depth_panel_data.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

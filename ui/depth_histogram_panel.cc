@@ -18,33 +18,8 @@ using QtCharts::QChart;
 using QtCharts::QChartView;
 using QtCharts::QLineSeries;
 using QtCharts::QValueAxis;
-
-double DepthPanelData::ExpectedCount(const tracking::DepthGaussian& g, double depth_mm) const {
-  if (!g.IsValid()) return 0.0;
-  // weight is the fraction of the box's (sampled) pixels the Gaussian holds.
-  const double n = g.weight > 0.0 ? g.weight * histogram.pixels : histogram.valid;
-  return g.Density(depth_mm) * n * histogram.bin_mm;
-}
-
-DepthPanelData ComputeDepthPanelData(const cv::Mat& depth,
-                                     const std::optional<tracking::Box>& box,
-                                     int max_samples) {
-  DepthPanelData data;
-  data.histogram.bin_mm = kDepthPanelBinMm;
-  if (!box || !box->IsValid()) return data;
-  data.has_box = true;
-  if (depth.empty() || depth.type() != CV_16UC1) return data;
-  data.histogram = tracking::ComputeDepthHistogram(depth, *box, kDepthPanelBinMm, max_samples);
-  if (data.histogram.valid == 0) return data;
-  tracking::DepthModelOptions options;
-  options.max_samples = max_samples;
-  // The box is the minimal box around the visible target (drawn or proposed).
-  data.target = tracking::FitVisibleTargetDepth(depth, *box, options, /*whole_surface=*/true);
-  if (!data.target.IsValid()) return data;
-  data.occluder = tracking::FitOccluderDepth(depth, *box, data.target, options);
-  data.occlusion = tracking::OcclusionLikelihood(depth, *box, data.target, max_samples);
-  return data;
-}
+using annotation::DepthPanelData;
+using annotation::kDepthPanelBinMm;
 
 namespace {
 
@@ -59,18 +34,11 @@ QLineSeries* NewLine(const QString& name, const QColor& color, qreal width,
   return series;
 }
 
-// The Gaussian's expected counts over [lo, hi] mm, as points in metres.
-QVector<QPointF> Curve(const DepthPanelData& data, const tracking::DepthGaussian& g, double lo,
-                       double hi) {
+// A curve of (depth in mm, count) as chart points, the depth in metres.
+QVector<QPointF> ToChart(const std::vector<std::pair<double, double>>& curve) {
   QVector<QPointF> points;
-  if (!g.IsValid()) return points;
-  constexpr int kSteps = 160;
-  const double from = std::max(lo, g.mean_mm - 4.0 * g.sigma_mm);
-  const double to = std::min(hi, g.mean_mm + 4.0 * g.sigma_mm);
-  for (int i = 0; i <= kSteps; ++i) {
-    const double mm = from + (to - from) * i / kSteps;
-    points.append(QPointF(mm / 1000.0, data.ExpectedCount(g, mm)));
-  }
+  points.reserve(static_cast<int>(curve.size()));
+  for (const auto& [mm, count] : curve) points.append(QPointF(mm / 1000.0, count));
   return points;
 }
 
@@ -154,7 +122,7 @@ QString DepthHistogramPanel::summary() const { return chart_->title(); }
 
 void DepthHistogramPanel::Recompute() {
   stale_ = false;
-  data_ = frame_ ? ComputeDepthPanelData(frame_->depth, box_) : DepthPanelData{};
+  data_ = frame_ ? annotation::ComputeDepthPanelData(frame_->depth, box_) : DepthPanelData{};
   const bool show = data_.HasDepth();
   for (QtCharts::QAbstractSeries* series :
        std::initializer_list<QtCharts::QAbstractSeries*>{histogram_, target_, threshold_}) {
@@ -191,18 +159,9 @@ void DepthHistogramPanel::Recompute() {
   steps.append(QPointF(last / 1000.0, 0.0));
   histogram_line_->replace(steps);
 
-  // The x range: the histogram and the Gaussians' bulk, a bin's margin.
-  double lo = first;
-  double hi = last;
-  for (const tracking::DepthGaussian* g : {&data_.target, &data_.occluder}) {
-    if (!g->IsValid()) continue;
-    lo = std::min(lo, g->mean_mm - 3.0 * g->sigma_mm);
-    hi = std::max(hi, g->mean_mm + 3.0 * g->sigma_mm);
-  }
-  lo = std::max(0.0, lo - h.bin_mm);
-  hi += h.bin_mm;
-  const QVector<QPointF> target = Curve(data_, data_.target, lo, hi);
-  const QVector<QPointF> occluder = Curve(data_, data_.occluder, lo, hi);
+  const auto [lo, hi] = data_.RangeMm();
+  const QVector<QPointF> target = ToChart(data_.Curve(data_.target, lo, hi));
+  const QVector<QPointF> occluder = ToChart(data_.Curve(data_.occluder, lo, hi));
   for (const QVector<QPointF>* curve : {&target, &occluder}) {
     for (const QPointF& p : *curve) peak = std::max(peak, p.y());
   }

@@ -30,26 +30,17 @@
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "ui/depth_histogram_panel.h"
+#include "annotation/depth_panel_data.h"
 
 namespace rgbd::ui {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// The tints: colour-blind safe (Okabe-Ito bluish green and vermillion), mixed
-// with the point's own colour so that texture still shows.
-constexpr uint8_t kTargetTint[3] = {0, 200, 90};
-constexpr uint8_t kOccluderTint[3] = {240, 90, 0};
-constexpr double kTintWeight = 0.7;
 constexpr double kBackground[3] = {0.08, 0.08, 0.10};
 // The frustum runs from just in front of the sensor to a little behind the
 // target (or kFarWithoutTarget metres).
 constexpr double kFrustumNearM = 0.1;
 constexpr double kFarWithoutTarget = 4.0;
-
-uint8_t Mix(uint8_t own, uint8_t tint) {
-  return static_cast<uint8_t>(std::lround((1.0 - kTintWeight) * own + kTintWeight * tint));
-}
 
 }  // namespace
 
@@ -204,24 +195,11 @@ void PointCloudView::Recompute() {
   stale_ = false;
   QElapsedTimer timer;
   timer.start();
-  target_ = {};
-  occluder_ = {};
-  cloud_ = {};
-  if (frame_ && frame_->camera.Check() && !frame_->depth.empty() &&
-      frame_->depth.type() == CV_16UC1) {
-    // The depth panel's fits (FitVisibleTargetDepth / FitOccluderDepth
-    // on the same samples), so that both docks agree.
-    const DepthPanelData depth = ComputeDepthPanelData(frame_->depth, box_);
-    target_ = depth.target;
-    occluder_ = depth.occluder;
-    const std::optional<tracking::DepthGaussian> target =
-        target_.IsValid() ? std::optional<tracking::DepthGaussian>(target_) : std::nullopt;
-    const bool color_fits = frame_->color.empty() || (frame_->color.type() == CV_8UC3 &&
-                                                      frame_->color.size() == frame_->depth.size());
-    tracking::RgbdFrame view = *frame_;  // shares the pixels
-    if (!color_fits) view.color = cv::Mat();
-    cloud_ = tracking::BuildPointCloud(view, frame_->camera, box_, target, options_);
-  }
+  annotation::DepthCloud depth;
+  if (frame_) depth = annotation::ComputeDepthCloud(*frame_, box_, options_);
+  cloud_ = std::move(depth.cloud);
+  target_ = depth.target;
+  occluder_ = depth.occluder;
   build_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   timer.restart();
   Upload();
@@ -272,20 +250,15 @@ void PointCloudView::Upload() {
   vtkIdType* ids = connectivity->GetPointer(0);
   float* xyz = static_cast<float*>(points->GetVoidPointer(0));
   uint8_t* rgb = colors->GetPointer(0);
+  const std::vector<std::array<uint8_t, 3>> shown = annotation::PointColors(cloud_, highlight_);
   for (vtkIdType i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const Eigen::Vector3f& p = cloud_.xyz[k];
     xyz[3 * i] = p.x();
     xyz[3 * i + 1] = p.y();
     xyz[3 * i + 2] = p.z();
-    const std::array<uint8_t, 3>& c = cloud_.rgb[k];
-    const tracking::PointLabel label = cloud_.labels[k];
-    const uint8_t* tint = !highlight_                                 ? nullptr
-                          : label == tracking::PointLabel::kTarget   ? kTargetTint
-                          : label == tracking::PointLabel::kOccluder ? kOccluderTint
-                                                                     : nullptr;
     uint8_t* out = rgb + 3 * i;
-    for (size_t j = 0; j < 3; ++j) out[j] = tint ? Mix(c[j], tint[j]) : c[j];
+    for (size_t j = 0; j < 3; ++j) out[j] = shown[k][j];
     ids[i] = i;
   }
   vtkNew<vtkCellArray> verts;
@@ -329,22 +302,9 @@ void PointCloudView::ResetView() {
   camera_placed_ = true;
   placed_for_ = frame_->camera;
   const tracking::Intrinsics& k = frame_->camera;
-  // Orbit and zoom centre on the target's points (their centroid), else on
-  // the middle of the cloud straight ahead.
-  Eigen::Vector3d focus(0.0, 0.0, 2.0);
-  if (targetCount() > 0) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < cloud_.labels.size(); ++i) {
-      if (cloud_.labels[i] == tracking::PointLabel::kTarget) sum += cloud_.xyz[i].cast<double>();
-    }
-    focus = sum / targetCount();
-  } else if (cloud_.Size() > 0) {
-    std::vector<float> z(cloud_.xyz.size());
-    std::transform(cloud_.xyz.begin(), cloud_.xyz.end(), z.begin(),
-                   [](const Eigen::Vector3f& p) { return p.z(); });
-    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
-    focus.z() = z[z.size() / 2];
-  }
+  // Orbit and zoom centre on the target's points, else on the middle of the
+  // cloud straight ahead.
+  const Eigen::Vector3d focus = annotation::ViewFocus(cloud_);
   vtkCamera* camera = vtk_->renderer->GetActiveCamera();
   camera->SetPosition(0.0, 0.0, 0.0);
   camera->SetFocalPoint(focus.x(), focus.y(), focus.z());

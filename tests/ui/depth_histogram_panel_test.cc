@@ -10,8 +10,10 @@
 #include <QTest>
 #include <QtCharts/QAbstractSeries>
 #include <QtCharts/QChart>
-#include <numeric>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
 
+#include "tests/annotation/depth_fixtures.h"
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
 #include "tracking/io/ptb_format.h"
@@ -23,76 +25,13 @@
 namespace rgbd::ui {
 namespace {
 
-const tracking::Box kBox{200, 100, 200, 200};
-
-// 640x480: a background at 3500 mm, the target (the box) at 2000 mm and an
-// occluder at 1200 mm over the box's left 30%, all with 10 mm of noise, and
-// a few missing pixels. (Not 40%: FitTargetDepth takes the nearest mode
-// holding at least half the biggest one's mass, and 40 / 60 would make the
-// occluder the target.)
-std::shared_ptr<tracking::RgbdFrame> MakeFrame() {
-  auto frame = std::make_shared<tracking::RgbdFrame>();
-  frame->color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
-  cv::Mat depth(480, 640, CV_32F, cv::Scalar(3500));
-  depth(cv::Rect(200, 100, 200, 200)).setTo(2000);
-  depth(cv::Rect(200, 100, 60, 200)).setTo(1200);
-  cv::Mat noise(480, 640, CV_32F);
-  cv::RNG rng(7);
-  rng.fill(noise, cv::RNG::NORMAL, 0.0, 10.0);
-  depth += noise;
-  depth.convertTo(frame->depth, CV_16UC1);
-  frame->depth(cv::Rect(300, 150, 10, 10)).setTo(0);
-  frame->camera.width = 640;
-  frame->camera.height = 480;
-  return frame;
-}
+using test::kOccludedBox;
+using test::OccludedBoxFrame;
 
 int VisibleSeries(const QtCharts::QChart* chart) {
   int n = 0;
   for (const QtCharts::QAbstractSeries* s : chart->series()) n += s->isVisible() ? 1 : 0;
   return n;
-}
-
-TEST(DepthPanelData, FitsTargetAndOccluderOfASyntheticBox) {
-  const auto frame = MakeFrame();
-  const DepthPanelData data = ComputeDepthPanelData(frame->depth, kBox);
-  ASSERT_TRUE(data.has_box);
-  ASSERT_TRUE(data.HasDepth());
-  const auto& h = data.histogram;
-  EXPECT_EQ(h.bin_mm, 50.0);
-  EXPECT_LE(h.pixels, kDepthPanelMaxSamples);
-  EXPECT_LT(h.valid, h.pixels);  // the missing pixels
-  EXPECT_GT(h.valid, h.pixels * 9 / 10);
-  EXPECT_EQ(std::accumulate(h.counts.begin(), h.counts.end(), 0), h.valid);
-  EXPECT_NEAR(data.target.mean_mm, 2000.0, 20.0);
-  ASSERT_TRUE(data.occluder.IsValid());
-  EXPECT_NEAR(data.occluder.mean_mm, 1200.0, 20.0);
-  EXPECT_NEAR(data.occlusion, 0.3, 0.03);
-  EXPECT_GT(data.target.weight, 0.6);
-  // The scaled Gaussian peaks near the fullest bin of its mode.
-  const int fullest = *std::max_element(h.counts.begin(), h.counts.end());
-  EXPECT_GT(data.ExpectedCount(data.target, data.target.mean_mm), 0.5 * fullest);
-}
-
-TEST(DepthPanelData, AnOccluderOfFortyPercentIsTakenForTheTarget) {
-  auto frame = MakeFrame();
-  frame->depth(cv::Rect(260, 100, 20, 200)).setTo(1200);  // now 40% of the box
-  const DepthPanelData data = ComputeDepthPanelData(frame->depth, kBox);
-  EXPECT_NEAR(data.target.mean_mm, 1200.0, 20.0);
-  EXPECT_FALSE(data.occluder.IsValid());
-  EXPECT_NEAR(data.occlusion, 0.0, 0.01);
-}
-
-TEST(DepthPanelData, NoBoxOrNoDepth) {
-  const auto frame = MakeFrame();
-  EXPECT_FALSE(ComputeDepthPanelData(frame->depth, std::nullopt).has_box);
-  const DepthPanelData empty = ComputeDepthPanelData(cv::Mat(), kBox);
-  EXPECT_TRUE(empty.has_box);
-  EXPECT_FALSE(empty.HasDepth());
-  cv::Mat missing(480, 640, CV_16UC1, cv::Scalar(0));
-  const DepthPanelData none = ComputeDepthPanelData(missing, kBox);
-  EXPECT_EQ(none.histogram.valid, 0);
-  EXPECT_FALSE(none.HasDepth());
 }
 
 TEST(DepthHistogramPanel, ShowsTheSeriesAndFollowsTheBox) {
@@ -103,8 +42,8 @@ TEST(DepthHistogramPanel, ShowsTheSeriesAndFollowsTheBox) {
   EXPECT_EQ(VisibleSeries(panel.chart()), 0);
   EXPECT_TRUE(panel.summary().contains("No frame"));
 
-  const auto frame = MakeFrame();
-  panel.SetInput(frame, kBox);
+  const auto frame = OccludedBoxFrame();
+  panel.SetInput(frame, kOccludedBox);
   // Histogram, target, occluder, mu - sigma.
   EXPECT_EQ(panel.chart()->series().size(), 4);
   EXPECT_EQ(VisibleSeries(panel.chart()), 4);
@@ -124,14 +63,43 @@ TEST(DepthHistogramPanel, ShowsTheSeriesAndFollowsTheBox) {
 
   auto blank = std::make_shared<tracking::RgbdFrame>(*frame);
   blank->depth = cv::Mat(480, 640, CV_16UC1, cv::Scalar(0));
-  panel.SetInput(blank, kBox);
+  panel.SetInput(blank, kOccludedBox);
   EXPECT_EQ(VisibleSeries(panel.chart()), 0);
   EXPECT_TRUE(panel.summary().contains("No depth"));
 }
 
+TEST(DepthHistogramPanel, DrawsTheCurvesOfItsDataInMetres) {
+  DepthHistogramPanel panel;
+  panel.resize(360, 300);
+  panel.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
+  panel.SetInput(OccludedBoxFrame(), kOccludedBox);
+  const annotation::DepthPanelData& data = panel.data();
+  const auto [lo, hi] = data.RangeMm();
+  const QList<QtCharts::QAbstractSeries*> series = panel.chart()->series();
+  ASSERT_EQ(series.size(), 4);
+  const tracking::DepthGaussian* fits[] = {&data.target, &data.occluder};
+  for (int i = 0; i < 2; ++i) {
+    const auto* line = qobject_cast<QtCharts::QLineSeries*>(series[i + 1]);
+    ASSERT_NE(line, nullptr);
+    const auto curve = data.Curve(*fits[i], lo, hi);
+    ASSERT_EQ(line->count(), static_cast<int>(curve.size()));
+    for (int k = 0; k < line->count(); ++k) {
+      EXPECT_DOUBLE_EQ(line->at(k).x(), curve[static_cast<size_t>(k)].first / 1000.0);
+      EXPECT_DOUBLE_EQ(line->at(k).y(), curve[static_cast<size_t>(k)].second);
+    }
+  }
+  // The axis holds the range (rounded outwards to nice numbers).
+  const auto* x_axis = qobject_cast<QtCharts::QValueAxis*>(
+      panel.chart()->axes(Qt::Horizontal).value(0));
+  ASSERT_NE(x_axis, nullptr);
+  EXPECT_LE(x_axis->min(), lo / 1000.0);
+  EXPECT_GE(x_axis->max(), hi / 1000.0);
+}
+
 TEST(DepthHistogramPanel, AHiddenPanelCatchesUpWhenShown) {
   DepthHistogramPanel panel;
-  panel.SetInput(MakeFrame(), kBox);
+  panel.SetInput(OccludedBoxFrame(), kOccludedBox);
   EXPECT_FALSE(panel.data().has_box);  // not computed while hidden
   panel.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
@@ -151,7 +119,7 @@ TEST(FrameViewDrag, ReportsTheBoxOnEveryMoveOfADrag) {
   view.resize(640, 480);
   view.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
-  view.SetFrame(MakeFrame());
+  view.SetFrame(OccludedBoxFrame());
   view.ZoomToFit();
   view.SetEditable(true);
   std::vector<tracking::Box> dragged;
