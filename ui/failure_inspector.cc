@@ -460,10 +460,6 @@ bool FailureInspector::RunTracker(const QString& name, const QString& save_to) {
     emit failed(tr("Run tracker"), tr("Open a sequence first."));
     return false;
   }
-  if (jobs_->IsRunning()) {
-    emit failed(tr("Run tracker"), tr("Another job is running (%1).").arg(jobs_->name()));
-    return false;
-  }
   // The job reads the frames through its own Sequence (no cache shared with
   // the GUI thread) and runs tracking::RunTracker, as `rgbdtrack track` does.
   const tracking::SequenceInfo info = sequence_->sequence()->Info();
@@ -477,12 +473,10 @@ bool FailureInspector::RunTracker(const QString& name, const QString& save_to) {
     if (*run && !file.empty()) tracking::WritePtbResults(file, (*run)->results);
   };
   const QString sequence_dir = sequence_->directory();
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(
-      jobs_, &JobRunner::finished, this,
-      [this, connection, run, name, save_to, sequence_dir](bool ok, bool cancelled,
-                                                           const QString& error) {
-        disconnect(*connection);
+  QString busy;
+  const bool started = jobs_->StartIfIdle(
+      tr("run %1").arg(name), std::move(job), this,
+      [this, run, name, save_to, sequence_dir](bool ok, bool cancelled, const QString& error) {
         if (!error.isEmpty()) {
           emit failed(tr("Run tracker"), tr("%1 failed: %2").arg(name, error));
           return;
@@ -500,10 +494,10 @@ bool FailureInspector::RunTracker(const QString& name, const QString& save_to) {
                          .arg(name)
                          .arg((*run)->timing.Fps(), 0, 'f', 1)
                          .arg(save_to.isEmpty() ? QString() : tr("; saved to %1").arg(save_to)));
-      });
-  if (!jobs_->Start(tr("run %1").arg(name), std::move(job))) {
-    disconnect(*connection);
-    emit failed(tr("Run tracker"), tr("Another job is running."));
+      },
+      &busy);
+  if (!started) {
+    emit failed(tr("Run tracker"), busy);
     return false;
   }
   emit jobStarted(tr("Running %1 over %2…").arg(name, QString::fromStdString(info.name)));

@@ -42,6 +42,24 @@ bool JobRunner::Start(const QString& name, Job job) {
   return true;
 }
 
+bool JobRunner::StartIfIdle(const QString& name, Job job, const QObject* context,
+                            Finished on_finished, QString* why) {
+  if (thread_) {
+    if (why) *why = tr("Another job is running (%1).").arg(name_);
+    return false;
+  }
+  // One-shot: the connection goes with the first finished(), this job's.
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(this, &JobRunner::finished, context,
+                        [connection, on_finished = std::move(on_finished)](
+                            bool ok, bool cancelled, const QString& error) {
+                          QObject::disconnect(*connection);
+                          on_finished(ok, cancelled, error);
+                        });
+  Start(name, std::move(job));  // idle: it starts
+  return true;
+}
+
 void JobRunner::Cancel() {
   if (cancel_) cancel_->store(true);
 }

@@ -25,8 +25,19 @@ class JobRunner : public QObject {
   explicit JobRunner(QObject* parent = nullptr);
   ~JobRunner() override;  // cancels a running job and waits for it
 
+  // What a caller of StartIfIdle is told at its job's end: finished()'s
+  // arguments.
+  using Finished = std::function<void(bool ok, bool cancelled, const QString& error)>;
+
   // False (and nothing starts) while another job runs.
   bool Start(const QString& name, Job job);
+  // Start() for a caller that wants to hear of its own job's end: calls
+  // `on_finished` once, when this job ends (on `context`'s thread; not at all
+  // if `context` is destroyed first), and never for a later job. While
+  // another job runs nothing starts and `why` (when given) says which one,
+  // as a sentence for the user.
+  bool StartIfIdle(const QString& name, Job job, const QObject* context, Finished on_finished,
+                   QString* why = nullptr);
   bool IsRunning() const { return thread_ != nullptr; }
   const QString& name() const { return name_; }
 

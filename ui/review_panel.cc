@@ -352,10 +352,6 @@ bool ReviewPanel::RunChecks() {
     emit failed(tr("Review ground truth"), tr("Open a sequence with an annotation first."));
     return false;
   }
-  if (jobs_->IsRunning()) {
-    emit failed(tr("Review ground truth"), tr("Another job is running (%1).").arg(jobs_->name()));
-    return false;
-  }
   // The job reads the depth through its own Sequence (no cache shared with
   // the GUI thread) and checks a copy of the track.
   const tracking::SequenceInfo info = sequence_->sequence()->Info();
@@ -381,11 +377,10 @@ bool ReviewPanel::RunChecks() {
     *result = annotation::RunReview(input, options, progress);
   };
   const std::filesystem::path file = annotation_->file();
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(
-      jobs_, &JobRunner::finished, this,
-      [this, connection, result, unread, file](bool ok, bool cancelled, const QString& error) {
-        disconnect(*connection);
+  QString busy;
+  const bool started = jobs_->StartIfIdle(
+      tr("review"), std::move(job), this,
+      [this, result, unread, file](bool ok, bool cancelled, const QString& error) {
         if (!error.isEmpty()) {
           emit failed(tr("Review ground truth"), tr("The checks failed: %1").arg(error));
           return;
@@ -404,10 +399,10 @@ bool ReviewPanel::RunChecks() {
                        tr("%n open.", "", annotation::CountOpen(flags));
         if (*unread > 0) text += tr(" The depth of %n frame(s) could not be read (see the log).", "", *unread);
         emit message(text);
-      });
-  if (!jobs_->Start(tr("review"), std::move(job))) {
-    disconnect(*connection);
-    emit failed(tr("Review ground truth"), tr("Another job is running."));
+      },
+      &busy);
+  if (!started) {
+    emit failed(tr("Review ground truth"), busy);
     return false;
   }
   // The job checks the track as it is now.

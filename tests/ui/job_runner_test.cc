@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <QObject>
 #include <QSignalSpy>
+#include <QString>
 #include <QThread>
 #include <atomic>
 #include <stdexcept>
@@ -67,6 +69,80 @@ TEST(JobRunnerTest, AnExceptionBecomesTheErrorMessage) {
   // The runner is free again.
   EXPECT_TRUE(runner.Start("again", [](const tracking::ProgressCallback&) {}));
   ASSERT_TRUE(finished.wait(5000));
+}
+
+TEST(JobRunnerTest, StartIfIdleRefusesWhileAJobRunsAndTellsEachCallerOfItsOwnEnd) {
+  JobRunner runner;
+  QObject context;
+  QSignalSpy finished(&runner, &JobRunner::finished);
+  std::atomic<bool> release{false};
+  std::atomic<bool> second_ran{false};
+  struct End {
+    int calls = 0;
+    bool ok = false;
+    QString error;
+  };
+  End first_end;
+  End second_end;
+  End third_end;
+  const auto record = [](End* end) {
+    return [end](bool ok, bool /*cancelled*/, const QString& error) {
+      ++end->calls;
+      end->ok = ok;
+      end->error = error;
+    };
+  };
+  QString why;
+  ASSERT_TRUE(runner.StartIfIdle(
+      "first",
+      [&](const tracking::ProgressCallback&) {
+        while (!release.load()) QThread::msleep(1);
+      },
+      &context, record(&first_end), &why));
+  EXPECT_TRUE(why.isEmpty());
+  // Refused while "first" runs: nothing starts, and the reason names it.
+  EXPECT_FALSE(runner.StartIfIdle(
+      "second", [&](const tracking::ProgressCallback&) { second_ran = true; }, &context,
+      record(&second_end), &why));
+  EXPECT_EQ(why, "Another job is running (first).");
+  EXPECT_EQ(runner.name(), "first");
+  release = true;
+  ASSERT_TRUE(finished.wait(5000));
+  EXPECT_EQ(first_end.calls, 1);
+  EXPECT_TRUE(first_end.ok);
+  EXPECT_EQ(second_end.calls, 0);
+  EXPECT_FALSE(second_ran.load());
+
+  // Idle again: it runs, and only the new caller hears of this end.
+  ASSERT_TRUE(runner.StartIfIdle(
+      "third",
+      [](const tracking::ProgressCallback&) { throw std::runtime_error("no frames"); },
+      &context, record(&third_end)));
+  ASSERT_TRUE(finished.wait(5000));
+  EXPECT_EQ(third_end.calls, 1);
+  EXPECT_FALSE(third_end.ok);
+  EXPECT_EQ(third_end.error, "no frames");
+  EXPECT_EQ(first_end.calls, 1);
+  EXPECT_EQ(second_end.calls, 0);
+}
+
+TEST(JobRunnerTest, StartIfIdleDoesNotCallBackADestroyedContext) {
+  JobRunner runner;
+  QSignalSpy finished(&runner, &JobRunner::finished);
+  std::atomic<bool> release{false};
+  int calls = 0;
+  {
+    QObject context;
+    ASSERT_TRUE(runner.StartIfIdle(
+        "outlived",
+        [&](const tracking::ProgressCallback&) {
+          while (!release.load()) QThread::msleep(1);
+        },
+        &context, [&calls](bool, bool, const QString&) { ++calls; }));
+  }
+  release = true;
+  ASSERT_TRUE(finished.wait(5000));
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(JobRunnerTest, DestroyingARunningJobCancelsAndWaits) {

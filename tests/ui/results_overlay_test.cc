@@ -378,6 +378,20 @@ TEST_F(ResultsOverlayTest, RunsATrackerFromTheGuiAndShowsItsResults) {
   EXPECT_EQ(reread.size(), 8u);
 }
 
+TEST_F(ResultsOverlayTest, WhileAnotherJobRunsRunTrackerSaysWhichAndStartsNothing) {
+  test::BusyJob busy(window.jobs(), "block");
+  ASSERT_TRUE(busy.started());
+  QSignalSpy failed(inspector(), &FailureInspector::failed);
+  QSignalSpy started(inspector(), &FailureInspector::jobStarted);
+  EXPECT_FALSE(inspector()->RunTracker("mosse"));
+  ASSERT_EQ(failed.count(), 1);
+  EXPECT_EQ(failed.at(0).at(0).toString(), "Run tracker");
+  EXPECT_EQ(failed.at(0).at(1).toString(), "Another job is running (block).");
+  EXPECT_EQ(started.count(), 0);
+  ASSERT_TRUE(busy.Finish());
+  EXPECT_EQ(model()->size(), 0);  // the refused run heard nothing of the other job's end
+}
+
 TEST_F(ResultsOverlayTest, TheShortcutListHasTheFailureKeys) {
   ShortcutsDialog dialog(*window.keyMap());
   auto* table = dialog.findChild<QTableWidget*>("shortcutTable");

@@ -21,6 +21,7 @@
 #include "annotation/annotation_io.h"
 #include "annotation/annotation_session.h"
 #include "tests/test_support.h"
+#include "tests/ui/ui_fixtures.h"
 #include "tracking/io/vot_format.h"
 #include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
@@ -221,6 +222,23 @@ TEST_F(ReviewPanelTest, FramesChangedAfterTheChecksAreCountedUntilTheyRunAgain) 
   EXPECT_EQ(Rows(), std::vector<std::string>{"4 inconsistent open"});
   EXPECT_EQ(window.review()->statusLabel()->text(), "Review: 1 open flag(s)");
   EXPECT_FALSE(summary->text().contains("changed since"));
+}
+
+TEST_F(ReviewPanelTest, WhileAnotherJobRunsTheChecksSayWhichAndStartNothing) {
+  test::BusyJob busy(window.jobs(), "block");
+  ASSERT_TRUE(busy.started());
+  QSignalSpy failed(window.review(), &ReviewPanel::failed);
+  QSignalSpy started(window.review(), &ReviewPanel::jobStarted);
+  EXPECT_FALSE(window.review()->RunChecks());
+  ASSERT_EQ(failed.count(), 1);
+  EXPECT_EQ(failed.at(0).at(0).toString(), "Review ground truth");
+  EXPECT_EQ(failed.at(0).at(1).toString(), "Another job is running (block).");
+  EXPECT_EQ(started.count(), 0);
+  ASSERT_TRUE(busy.Finish());
+  // The refused run heard nothing of the other job's end.
+  EXPECT_EQ(window.review()->list()->topLevelItemCount(), 0);
+  RunChecks();
+  EXPECT_EQ(Rows(), (std::vector<std::string>{"4 inconsistent open", "6 size spike open"}));
 }
 
 }  // namespace

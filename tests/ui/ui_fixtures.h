@@ -1,9 +1,15 @@
 #pragma once
 
+#include <QSignalSpy>
+#include <QString>
+#include <QThread>
+#include <atomic>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "tracking/io/ptb_format.h"
+#include "ui/job_runner.h"
 
 namespace rgbd::test {
 
@@ -40,5 +46,35 @@ inline std::filesystem::path WriteTinyPtbSequence(const std::filesystem::path& p
   writer.Finish();
   return dir;
 }
+
+// Keeps `jobs` busy with a job called `name` until Finish() or the end of
+// its scope, for what the window does while another job runs. Declare it
+// after the window that owns `jobs`: JobRunner waits for the job when it dies.
+class BusyJob {
+ public:
+  BusyJob(ui::JobRunner* jobs, const QString& name) : jobs_(jobs) {
+    started_ = jobs->Start(name, [release = release_](const tracking::ProgressCallback&) {
+      while (!release->load()) QThread::msleep(1);
+    });
+  }
+  ~BusyJob() { Finish(); }
+  BusyJob(const BusyJob&) = delete;
+  BusyJob& operator=(const BusyJob&) = delete;
+
+  bool started() const { return started_; }
+  // Lets the job end; true once its finished() has been delivered (with
+  // every slot connected to it).
+  bool Finish() {
+    if (!started_ || release_->load()) return true;
+    QSignalSpy finished(jobs_, &ui::JobRunner::finished);
+    release_->store(true);
+    return finished.wait(5000);
+  }
+
+ private:
+  ui::JobRunner* jobs_;
+  std::shared_ptr<std::atomic<bool>> release_ = std::make_shared<std::atomic<bool>>(false);
+  bool started_ = false;
+};
 
 }  // namespace rgbd::test
