@@ -328,7 +328,6 @@ bool AnnotationController::TrackForward(JobRunner* jobs) {
   const FrameAnnotation* current = Current();
   if (!current || !current->box)
     return Fail(tr("Track forward needs a box on this frame."));
-  if (jobs->IsRunning()) return Fail(tr("Another job is running."));
   const int from = sequence_->index();
   // Stops before the first confirmed frame: from there the person's boxes lead.
   int count = 0;
@@ -357,32 +356,27 @@ bool AnnotationController::TrackForward(JobRunner* jobs) {
     progress(1.0);
   };
   const int generation = generation_;
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(jobs,
-                        &JobRunner::finished,
-                        this,
-                        [this, connection, results, from, generation](
-                            bool /*ok*/, bool /*cancelled*/, const QString& error) {
-                          disconnect(*connection);
-                          if (!error.isEmpty())
-                            Fail(tr("Tracking stopped: %1").arg(error));
-                          const int proposed = static_cast<int>(results->size());
-                          if (session_ && generation == generation_ && proposed > 0) {
-                            try {
-                              session_->ApplyProposals(from + 1, *results);
-                            } catch (const std::exception& e) {
-                              Fail(QString::fromStdString(e.what()));
-                            }
-                            // The single-step tracker does not know where this one went.
-                            tracker_frame_ = -1;
-                            sequence_->SetIndex(from + proposed);
-                          }
-                          emit trackingFinished(proposed);
-                        });
-  if (!jobs->Start(tr("track forward"), std::move(job))) {
-    disconnect(*connection);
-    return Fail(tr("Another job is running."));
-  }
+  QString busy;
+  const bool started = jobs->StartIfIdle(
+      tr("track forward"), std::move(job), this,
+      [this, results, from, generation](bool /*ok*/, bool /*cancelled*/, const QString& error) {
+        if (!error.isEmpty())
+          Fail(tr("Tracking stopped: %1").arg(error));
+        const int proposed = static_cast<int>(results->size());
+        if (session_ && generation == generation_ && proposed > 0) {
+          try {
+            session_->ApplyProposals(from + 1, *results);
+          } catch (const std::exception& e) {
+            Fail(QString::fromStdString(e.what()));
+          }
+          // The single-step tracker does not know where this one went.
+          tracker_frame_ = -1;
+          sequence_->SetIndex(from + proposed);
+        }
+        emit trackingFinished(proposed);
+      },
+      &busy);
+  if (!started) return Fail(busy);
   return true;
 }
 

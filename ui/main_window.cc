@@ -506,24 +506,28 @@ void MainWindow::OpenDemo(const QString& dir) {
   // its final name inside, as PTB names the ground truth after it.
   const std::filesystem::path target = dir.toStdString();
   const std::filesystem::path partial = target.parent_path() / ".partial" / target.filename();
-  auto connection = std::make_shared<QMetaObject::Connection>();
-  *connection = connect(jobs_, &JobRunner::finished, this,
-                        [this, dir, connection](bool ok, bool /*cancelled*/,
-                                                const QString& error) {
-                          disconnect(*connection);
-                          if (ok) {
-                            OpenSequence(dir);
-                          } else if (!error.isEmpty()) {
-                            ShowError(tr("Demo sequence"), error);
-                          }
-                        });
-  jobs_->Start(tr("demo"), [target, partial](const tracking::ProgressCallback& progress) {
+  JobRunner::Job job = [target, partial](const tracking::ProgressCallback& progress) {
     std::filesystem::remove_all(partial);
     std::filesystem::create_directories(partial.parent_path());
     if (!tracking::WriteSynthSequence(tracking::DemoSpec(), partial, progress)) return;
     std::filesystem::rename(partial, target);
     std::filesystem::remove(partial.parent_path());
-  });
+  };
+  QString busy;
+  const bool started = jobs_->StartIfIdle(
+      tr("demo"), std::move(job), this,
+      [this, dir](bool ok, bool /*cancelled*/, const QString& error) {
+        if (ok) {
+          OpenSequence(dir);
+        } else if (!error.isEmpty()) {
+          ShowError(tr("Demo sequence"), error);
+        }
+      },
+      &busy);
+  if (!started) {
+    ShowError(tr("Demo sequence"), busy);
+    return;
+  }
   ShowJobProgress(tr("Rendering the demo sequence (first run only)…"));
 }
 

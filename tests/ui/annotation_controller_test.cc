@@ -336,6 +336,21 @@ TEST_F(AnnotationControllerTest, TracksForwardOffTheGuiThreadUntilTheConfidenceD
   EXPECT_FALSE(session->At(3).IsAnnotated());
 }
 
+TEST_F(AnnotationControllerTest, TrackForwardWhileAnotherJobRunsSaysWhichAndProposesNothing) {
+  auto window = ShownWindow();
+  ASSERT_TRUE(window->OpenSequence(SeqDir()));
+  AnnotationController* annotation = window->annotation();
+  ASSERT_TRUE(annotation->session()->Clear(1, 7));
+  test::BusyJob busy(window->jobs(), "block");
+  ASSERT_TRUE(busy.started());
+  QSignalSpy tracked(annotation, &AnnotationController::trackingFinished);
+  EXPECT_FALSE(annotation->TrackForward(window->jobs()));
+  EXPECT_EQ(annotation->error(), "Another job is running (block).");
+  ASSERT_TRUE(busy.Finish());
+  EXPECT_EQ(tracked.count(), 0);
+  EXPECT_FALSE(annotation->session()->At(1).IsAnnotated());
+}
+
 TEST_F(AnnotationControllerTest, TheShortcutListNamesTheAnnotationKeys) {
   auto window = ShownWindow();
   QStringList keys;
