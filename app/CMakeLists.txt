@@ -7,6 +7,7 @@ add_executable(rgbdtrack
   eval_command.cc
   track_command.cc
   effort_command.cc
+  keys_command.cc
 )
 target_link_libraries(rgbdtrack PRIVATE rgbd_tracking rgbd_annotation CLI11::CLI11)
 if(RGBD_BUILD_GUI)

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   rgbd::app::RegisterEvalCommand(app, action);
   rgbd::app::RegisterTrackCommand(app, action);
   rgbd::app::RegisterEffortCommand(app, action);
+  rgbd::app::RegisterKeysCommand(app, action);
 
   try {
     app.parse(argc, argv);

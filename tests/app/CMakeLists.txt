@@ -21,3 +21,12 @@ target_compile_definitions(app_track_command_test PRIVATE
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_track_command_test rgbdtrack)
 rgbd_test(NAME app_progress_bar_test SOURCES progress_bar_test.cc ${PROJECT_SOURCE_DIR}/app/progress_bar.cc LIBS rgbd_tracking)
+
+if(RGBD_BUILD_GUI)
+  # The key table of docs/guide.md against the window's key map.
+  rgbd_test(NAME app_keys_command_test SOURCES keys_command_test.cc LIBS rgbd_tracking LABELS gui)
+  target_compile_definitions(app_keys_command_test PRIVATE
+    RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+    RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(app_keys_command_test rgbdtrack)
+endif()
