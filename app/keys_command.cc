@@ -49,8 +49,7 @@ const std::map<std::string, std::string>& Descriptions() {
       {"file.save_annotation", "Save the annotation as `<seq>.rgbdann`, atomically."},
       {"file.load_results",
        "Load PTB results files (several at once) to inspect the trackers' failures."},
-      // File > Quit has QKeySequence::Quit, which the offscreen platform
-      // leaves without a key (Ctrl+Q on X11), so it is not in the key map here.
+      {"file.quit", "Close the window, saving the annotation if it changed."},
       {"edit.undo", "Undo the last edit (every edit is one step)."},
       {"edit.redo", "Redo the last undone edit."},
       {"annotate.fully_occluded_no_box", "Mark the frame fully occluded: no box."},

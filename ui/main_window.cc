@@ -204,7 +204,9 @@ void MainWindow::BuildActions() {
   inspector_->BuildFileActions(file);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
+  // Ctrl+Q, not QKeySequence::Quit: the standard key is empty on some
+  // platforms (offscreen), which would leave Quit out of the key map.
+  quit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName("viewMenu");
