@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <opencv2/core.hpp>
+
 #include "tracking/core/data_error.h"
 #include "tracking/core/parallel_for.h"
 #include "tracking/core/thread_rand.h"
@@ -42,9 +44,11 @@ std::optional<TrackRun> RunTracker(Tracker& tracker,
   const int length = sequence.Length();
   if (length == 0) return run;
   const Box init = InitBox(sequence.Info());
-  // OpenCV's legacy trackers draw from rand(): every run starts from the
-  // state of a fresh thread, so its boxes do not depend on what ran before.
+  // OpenCV's legacy trackers draw from rand(), MIL from cv::theRNG(), both
+  // one state per thread: every run starts from a fresh thread's states, so
+  // its boxes do not depend on what the worker tracked before.
   SeedThreadRand(1);
+  cv::theRNG() = cv::RNG();
   tracker.Init(*sequence.Frame(0), init);
   run.results.reserve(length);
   run.results.push_back({init, 1.0});

@@ -2,6 +2,7 @@
 // dataset batch in parallel, cancelling, and bad input.
 #include "tracking/trackers/track_job.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include "tests/test_support.h"
 #include "tracking/core/data_error.h"
@@ -204,6 +206,23 @@ TEST_F(TrackJobTest, BatchSameResultsAsOneSequence) {
   ASSERT_TRUE(TrackJob(single).Run());
   EXPECT_EQ(test::ReadFile(single.results_file),
             test::ReadFile(ResultsFile(options.results_dir, "medianflow", "walk")));
+}
+
+TEST_F(TrackJobTest, ResultsDoNotDependOnWhatTheThreadDrewBefore) {
+  // MIL samples its windows with OpenCV's per-thread cv::theRNG(): in a
+  // batch, a worker that tracked other sequences first has moved it, so
+  // the same sequence gave other boxes than alone (4 of 18 suite
+  // sequences). Every run starts from a fresh thread's state.
+  TrackJobOptions options;
+  options.tracker = "mil";
+  options.sequence_dir = Sequence1();
+  options.results_file = out_ / "first.txt";
+  ASSERT_TRUE(TrackJob(options).Run());
+  for (int i = 0; i < 1000; ++i) cv::theRNG().next();
+  std::srand(12345);
+  options.results_file = out_ / "second.txt";
+  ASSERT_TRUE(TrackJob(options).Run());
+  EXPECT_EQ(test::ReadFile(out_ / "first.txt"), test::ReadFile(out_ / "second.txt"));
 }
 
 TEST_F(TrackJobTest, BatchProgressThatThrowsStopsTheWorkers) {
