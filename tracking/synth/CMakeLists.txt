@@ -5,6 +5,7 @@ add_library(rgbd_tracking_synth
   synth_look.cc
   synth_occluders.cc
   synth_primitives.cc
+  synth_random.cc
   synth_render.cc
   synth_room.cc
   synth_scene.cc
@@ -16,4 +17,6 @@ add_library(rgbd_tracking_synth
 target_link_libraries(rgbd_tracking_synth
   PUBLIC
     rgbd_tracking_io
+  PRIVATE
+    nlohmann_json::nlohmann_json
 )

@@ -2,6 +2,7 @@
 # the scene's internal parts, primitives and textures are tested through
 # SynthScene and RenderSynth.
 foreach(name
+    synth_random
     synth_render
     synth_scene
     synth_sensor
