@@ -266,7 +266,14 @@ void SynthScene::Impl::PlaceDistractor() {
     if (d.speed <= 0.0) d.speed = 0.8;
   }
   const bool lateral = xmax - xmin >= ymax - ymin;
-  const double shift = std::min((ymax - ymin) + 1.2, kRoomBack - 0.5 - ymax);
+  double shift = std::min((ymax - ymin) + 1.2, kRoomBack - 0.5 - ymax);
+  if (spec.distractor_depth == SynthDistractorDepth::kNear) {
+    // Close behind, or close in front when the back wall is near.
+    shift = kRoomBack - 0.5 - ymax >= 0.4 ? 0.4 : -0.4;
+  } else if (spec.distractor_depth == SynthDistractorDepth::kInFront && ymin >= 1.5) {
+    // Half-way to the camera, not nearer than 0.8 m to it.
+    shift = -std::min(0.5 * ymin, ymin - 0.8);
+  }
   if (lateral) std::reverse(pts.begin(), pts.end());  // crosses the target in the image
   for (Vector3d& p : pts) {
     p.y() += shift;

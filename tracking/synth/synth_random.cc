@@ -296,6 +296,27 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   s.color_noise.sigma = d(0.5, 8.0);
   s.color_noise.blur_sigma = d(0.3, 1.8);
   f->color_noise = s.color_noise.sigma;
+
+  // What real Kinect footage adds (tum_fr1 sequences): motion blur from a
+  // hand-held camera, black or shiny targets the depth sensor barely reads.
+  if (d.Chance(0.35)) s.motion_blur = d(0.2, 0.9);
+  if (d.Chance(0.15)) {
+    s.dark_target = true;
+    s.dark_target_gain = d(0.1, 0.35);
+    s.target_depth_dropout = d(0.4, 0.95);
+  } else if (d.Chance(0.15)) {
+    s.target_depth_dropout = d(0.05, 0.3);
+  }
+  const double u_distractor = d();
+  s.distractor_depth = u_distractor < 0.4   ? SynthDistractorDepth::kBehind
+                       : u_distractor < 0.7 ? SynthDistractorDepth::kNear
+                                            : SynthDistractorDepth::kInFront;
+  f->motion_blur = s.motion_blur;
+  f->dark_target = s.dark_target;
+  f->target_depth_dropout = s.target_depth_dropout;
+  if (s.distractor) {
+    f->distractor_depth = u_distractor < 0.4 ? "behind" : u_distractor < 0.7 ? "near" : "in_front";
+  }
   return s;
 }
 
@@ -335,6 +356,10 @@ nlohmann::ordered_json ToJson(const SynthFactors& f) {
   j["illumination_change"] = std::round(f.illumination_change * 100.0) / 100.0;
   j["depth_dropout"] = std::round(f.depth_dropout * 10000.0) / 10000.0;
   j["color_noise"] = std::round(f.color_noise * 10.0) / 10.0;
+  j["motion_blur"] = std::round(f.motion_blur * 100.0) / 100.0;
+  j["dark_target"] = f.dark_target;
+  j["target_depth_dropout"] = std::round(f.target_depth_dropout * 100.0) / 100.0;
+  j["distractor_depth"] = f.distractor_depth;
   return j;
 }
 

@@ -24,7 +24,9 @@ namespace rgbd::tracking {
 // gradual; short or long; occluders coloured like the target); look-alike
 // distractors; 0-24 pieces of clutter; light changes; a still, panning,
 // dollying, following or shaking camera; Kinect depth noise, dropouts and
-// edge holes, and colour noise and blur of every strength.
+// edge holes, and colour noise and blur of every strength; motion blur;
+// dark targets whose depth is mostly missing; distractors behind, at the
+// target's depth or in front.
 
 // A split of seeds, written down once: values are chosen on kTuneSplit only;
 // kTestSplit is run after each change and reported, never used to choose.
@@ -57,6 +59,10 @@ struct SynthFactors {
   double illumination_change = 0.0;
   double depth_dropout = 0.0;
   double color_noise = 0.0;
+  double motion_blur = 0.0;  // exposure, fraction of the frame interval
+  bool dark_target = false;
+  double target_depth_dropout = 0.0;
+  std::string distractor_depth;  // "behind", "near", "in_front"; empty without one
 };
 
 // The family member of `seed`, named "rand_<seed>" (zero-padded to 4 digits):

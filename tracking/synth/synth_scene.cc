@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "tracking/synth/synth_scene_internal.h"
 
 // The scene: built from the spec (the parts in synth_room.cc,
@@ -16,6 +18,7 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 using synth_internal::Actor;
 using synth_internal::BuildRoom;
+using synth_internal::Look;
 using synth_internal::PathTrack;
 using synth_internal::RandomLook;
 using synth_internal::Rng;
@@ -62,6 +65,15 @@ SynthScene::SynthScene(const SynthSpec& spec) {
   t.shape = spec.rigid_shape;
   t.scale = spec.target_scale;
   t.look = RandomLook(look_rng, spec.textured_target);
+  if (spec.dark_target) {
+    const float gain = static_cast<float>(spec.dark_target_gain);
+    Look& l = t.look;
+    for (SynthMaterial* m : {&l.skin, &l.hair, &l.shirt, &l.sleeves, &l.trousers, &l.shoes,
+                             &l.bag, &l.coat, &l.coat2, &l.dark, &l.main, &l.second}) {
+      m->color *= gain;
+      m->color2 *= gain;
+    }
+  }
   t.phase = look_rng.Uniform(0, 10);
   std::vector<Vector3d> path = spec.path;
   if (path.empty()) path = {Vector3d(-1.5, 3.0, 1.0), Vector3d(1.5, 3.0, 1.0)};
@@ -178,20 +190,78 @@ SynthFrame SynthScene::Render(int index, bool with_buffers) const {
   rgbd.camera = spec.camera;
   rgbd.color_timestamp_us = std::llround(index * 1e6 / spec.fps);
   rgbd.depth_timestamp_us = rgbd.color_timestamp_us;
-  rgbd.color =
-      SimulateSynthColor(scratch.color,
-                         spec.color_noise,
-                         SynthHash(spec.seed, 100, static_cast<uint64_t>(index)));
+  const cv::Mat exposed = spec.motion_blur > 0.0 && index > 0
+                             ? impl_->BlurredColor(index, scratch.color)
+                             : scratch.color;
+  rgbd.color = SimulateSynthColor(
+      exposed, spec.color_noise, SynthHash(spec.seed, 100, static_cast<uint64_t>(index)));
   rgbd.depth =
       SimulateSynthDepth(scratch,
                          spec.camera,
                          spec.depth_noise,
                          SynthHash(spec.seed, 101, static_cast<uint64_t>(index)));
+  if (spec.target_depth_dropout > 0.0) {
+    impl_->DropTargetDepth(index, scratch.ids, &rgbd.depth);
+  }
   if (with_buffers) {
     frame.ids = scratch.ids.clone();
     frame.true_depth = scratch.depth.clone();
   }
   return frame;
+}
+
+cv::Mat SynthScene::Impl::BlurredColor(int index, const cv::Mat& sharp) const {
+  // The views spread over the exposure, the frame's own first; between two
+  // frames the camera's pose is interpolated (slerp, lerp).
+  const int n = spec.motion_blur_samples;
+  cv::Mat sum;
+  sharp.convertTo(sum, CV_32FC3);
+  thread_local SynthRendering view;
+  SynthRenderOptions options;
+  for (int k = 1; k < n; ++k) {
+    const double frame = index - spec.motion_blur * k / (n - 1);
+    const int a = std::max(0, static_cast<int>(std::floor(frame)));
+    const int b = std::min(a + 1, index);
+    const double w = std::clamp(frame - a, 0.0, 1.0);
+    const Isometry3d pa = camera_from_world[static_cast<size_t>(a)].inverse();
+    const Isometry3d pb = camera_from_world[static_cast<size_t>(b)].inverse();
+    Isometry3d world_from_camera = Isometry3d::Identity();
+    world_from_camera.linear() = Eigen::Quaterniond(pa.linear())
+                                     .slerp(w, Eigen::Quaterniond(pb.linear()))
+                                     .toRotationMatrix();
+    world_from_camera.translation() = (1 - w) * pa.translation() + w * pb.translation();
+    std::vector<SynthPrimitive> all;
+    target.Append(frame / spec.fps, &all);
+    AppendOthersAt(frame / spec.fps, &all);
+    SynthLighting lighting;
+    lighting.gain = gains[static_cast<size_t>(index)];
+    RenderSynth(all, spec.camera, world_from_camera.inverse(), lighting, options, &view);
+    cv::accumulate(view.color, sum);
+  }
+  cv::Mat mean;
+  sum.convertTo(mean, CV_8UC3, 1.0 / n);
+  return mean;
+}
+
+void SynthScene::Impl::DropTargetDepth(int index, const cv::Mat& ids, cv::Mat* depth) const {
+  // Blobs of 8 x 8 pixels, drawn anew each frame (the sensor's reading of
+  // a dark surface flickers), and single pixels in the blobs that stay.
+  constexpr int kBlob = 8;
+  const uint64_t frame_seed = SynthHash(spec.seed, 102, static_cast<uint64_t>(index));
+  const double p = spec.target_depth_dropout;
+  for (int v = 0; v < ids.rows; ++v) {
+    const uint16_t* id = ids.ptr<uint16_t>(v);
+    uint16_t* d = depth->ptr<uint16_t>(v);
+    for (int u = 0; u < ids.cols; ++u) {
+      if (id[u] != kSynthTargetId || d[u] == 0) continue;
+      const uint64_t blob =
+          SynthHash(frame_seed, static_cast<uint64_t>(v / kBlob) * 4096 + u / kBlob);
+      const double in_blob = static_cast<double>(blob >> 11) * 0x1.0p-53;
+      const uint64_t pixel = SynthHash(frame_seed, static_cast<uint64_t>(v) * 4096 + u, 1);
+      const double alone = static_cast<double>(pixel >> 11) * 0x1.0p-53;
+      if (in_blob < 0.85 * p || alone < 0.15 * p) d[u] = 0;
+    }
+  }
 }
 
 SynthTruth SynthScene::RenderTruth(int index) const {

@@ -55,6 +55,13 @@ enum class SynthOcclusion {
              // covers it bit by bit (the paper's "student with bag")
 };
 
+// Where the look-alike distractor walks, relative to the target's path.
+enum class SynthDistractorDepth {
+  kBehind,   // farther away: it can pass behind the target, never in front
+  kNear,     // 0.4 m farther: the same depth for the depth model's purposes
+  kInFront,  // between the camera and the target: it crosses in front
+};
+
 // Intended values of the categories that are measured on the ground truth
 // (see SynthSequenceStats); kAuto means no intention.
 enum class SynthSizeClass { kAuto, kLarge, kSmall };
@@ -130,10 +137,23 @@ struct SynthSpec {
   int occlusion_frames = 20;
   // The occluder has the target's colours.
   bool occluder_like_target = false;
+  // A black or shiny target: its colours darkened to dark_target_gain, and
+  // target_depth_dropout of its surface unread by the depth sensor (in
+  // blobs), as a Kinect reads little on black cloth or glossy plastic.
+  bool dark_target = false;
+  double dark_target_gain = 0.2;
+  double target_depth_dropout = 0.0;
+  // Motion blur of the colour image: the exposure as a fraction of the
+  // frame interval (0 = none), rendered as the mean of motion_blur_samples
+  // views spread over it (camera and every actor move). Depth and ground
+  // truth are those of the frame's time.
+  double motion_blur = 0.0;
+  int motion_blur_samples = 4;
 
   // Scene.
   int clutter = 6;          // furniture and objects placed around the room
-  bool distractor = false;  // a look-alike of the target, farther away
+  bool distractor = false;  // a look-alike of the target
+  SynthDistractorDepth distractor_depth = SynthDistractorDepth::kBehind;
   // Global light gain 1 + amplitude * sin(2 pi t / period); 0 = constant.
   double illumination_change = 0.0;
   double illumination_period_s = 5.0;

@@ -324,14 +324,21 @@ struct SynthScene::Impl {
   void AppendTarget(int i, std::vector<SynthPrimitive>* out) const {
     target.Append(Time(i), out);
   }
-  void AppendOthers(int i, std::vector<SynthPrimitive>* out) const {
+  void AppendOthers(int i, std::vector<SynthPrimitive>* out) const { AppendOthersAt(Time(i), out); }
+  // At any time t (seconds), for motion blur's views between frames.
+  void AppendOthersAt(double t, std::vector<SynthPrimitive>* out) const {
     out->insert(out->end(), statics.begin(), statics.end());
-    if (walker) walker->Append(Time(i), out);
-    if (distractor) distractor->Append(Time(i), out);
+    if (walker) walker->Append(t, out);
+    if (distractor) distractor->Append(t, out);
   }
   Eigen::Vector3d CameraPosition(int i) const {
     return camera_from_world[static_cast<size_t>(i)].inverse().translation();
   }
+
+  // The colour of frame `index` exposed for spec.motion_blur (synth_scene.cc).
+  cv::Mat BlurredColor(int index, const cv::Mat& sharp) const;
+  // Removes target_depth_dropout of the target's depth pixels (synth_scene.cc).
+  void DropTargetDepth(int index, const cv::Mat& ids, cv::Mat* depth) const;
 
   void BuildCamera(synth_internal::Rng& rng);
   void PlaceStaticOccluder(synth_internal::Rng& rng);

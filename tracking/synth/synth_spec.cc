@@ -51,6 +51,12 @@ bool SynthSpec::Check() const {
     return false;
   }
   if (clutter < 0 || clutter > 40) return false;
+  if (!(dark_target_gain > 0.0 && dark_target_gain <= 1.0) ||
+      !(target_depth_dropout >= 0.0 && target_depth_dropout <= 1.0) ||
+      !(motion_blur >= 0.0 && motion_blur <= 1.0) || motion_blur_samples < 2 ||
+      motion_blur_samples > 16) {
+    return false;
+  }
   if (!(illumination_change >= 0.0 && illumination_change <= 0.9 &&
         illumination_period_s > 0.0))
     return false;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "tests/tracking/synth/synth_fixtures.h"
 
@@ -215,6 +216,109 @@ TEST(SynthSceneTest, ImageSizeScalesTheGroundTruth) {
   EXPECT_NEAR(small.box->y, big.box->y / 2, 1.5);
   EXPECT_NEAR(small.box->w, big.box->w / 2, 1.5);
   EXPECT_NEAR(small.box->h, big.box->h / 2, 1.5);
+}
+
+// A person crossing fast in front of a still camera, 320x240.
+SynthSpec FastCrossing() {
+  SynthSpec spec = SynthSpec().WithImageSize(320, 240);
+  spec.num_frames = 12;
+  spec.path = {Vector3d(-1.2, 3.0, 0.0), Vector3d(1.2, 3.0, 0.0)};
+  spec.target_speed = 3.0;
+  spec.textured_target = true;
+  return spec;
+}
+
+// Mean and spread of the colour over the target's pixels, and the target's
+// pixels that have a depth reading.
+struct TargetPixels {
+  double mean_luma = 0.0;
+  double detail = 0.0;  // mean |horizontal gradient| of the grey image
+  int with_depth = 0;
+  int count = 0;
+};
+
+TargetPixels Measure(const SynthFrame& frame) {
+  cv::Mat grey;
+  cv::cvtColor(frame.rgbd.color, grey, cv::COLOR_BGR2GRAY);
+  TargetPixels t;
+  for (int v = 0; v < grey.rows; ++v) {
+    for (int u = 1; u + 1 < grey.cols; ++u) {
+      if (frame.ids.at<uint16_t>(v, u) != kSynthTargetId) continue;
+      ++t.count;
+      t.mean_luma += grey.at<uint8_t>(v, u);
+      t.detail += std::abs(grey.at<uint8_t>(v, u + 1) - grey.at<uint8_t>(v, u - 1));
+      t.with_depth += frame.rgbd.depth.at<uint16_t>(v, u) > 0;
+    }
+  }
+  if (t.count > 0) {
+    t.mean_luma /= t.count;
+    t.detail /= t.count;
+  }
+  return t;
+}
+
+TEST(SynthSceneTest, MotionBlurSoftensAMovingTargetOnly) {
+  const SynthSpec sharp = FastCrossing();
+  SynthSpec blurred = sharp;
+  blurred.motion_blur = 0.9;
+  const SynthFrame a = SynthScene(sharp).Render(6);
+  const SynthFrame b = SynthScene(blurred).Render(6);
+  // Depth and ground truth are the frame's own.
+  EXPECT_TRUE(SameImage(a.rgbd.depth, b.rgbd.depth));
+  EXPECT_EQ(a.truth.box, b.truth.box);
+  const TargetPixels ta = Measure(a), tb = Measure(b);
+  ASSERT_GT(ta.count, 500);
+  // The striped shirt moving ~40 px a frame loses most of its detail.
+  EXPECT_LT(tb.detail, 0.7 * ta.detail);
+  // The first frame has no earlier view to blur with.
+  EXPECT_TRUE(SameImage(SynthScene(sharp).Render(0).rgbd.color,
+                        SynthScene(blurred).Render(0).rgbd.color));
+}
+
+TEST(SynthSceneTest, ADarkTargetIsDarkAndMostlyWithoutDepth) {
+  const SynthSpec plain = FastCrossing();
+  SynthSpec dark = plain;
+  dark.dark_target = true;
+  dark.dark_target_gain = 0.2;
+  dark.target_depth_dropout = 0.8;
+  const TargetPixels a = Measure(SynthScene(plain).Render(3));
+  const TargetPixels b = Measure(SynthScene(dark).Render(3));
+  ASSERT_GT(a.count, 500);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_LT(b.mean_luma, 0.6 * a.mean_luma);
+  // ~80 % of the readings gone (blobs and single pixels), the rest kept.
+  EXPECT_LT(b.with_depth, 0.35 * a.with_depth);
+  EXPECT_GT(b.with_depth, 0.05 * a.with_depth);
+}
+
+TEST(SynthSceneTest, ADistractorInFrontIsNearerThanTheTarget) {
+  SynthSpec spec = FastCrossing();
+  spec.target_speed = 0.8;
+  spec.num_frames = 60;
+  spec.distractor = true;
+  double behind = 0.0, in_front = 0.0;
+  for (const SynthDistractorDepth where :
+       {SynthDistractorDepth::kBehind, SynthDistractorDepth::kInFront}) {
+    spec.distractor_depth = where;
+    const SynthScene scene(spec);
+    double sum = 0.0;
+    int n = 0;
+    for (int i = 0; i < spec.num_frames; i += 5) {
+      const SynthFrame frame = scene.Render(i);
+      for (int v = 0; v < frame.ids.rows; ++v) {
+        for (int u = 0; u < frame.ids.cols; ++u) {
+          if (frame.ids.at<uint16_t>(v, u) != kSynthDistractorId) continue;
+          sum += frame.true_depth.at<float>(v, u);
+          ++n;
+        }
+      }
+    }
+    ASSERT_GT(n, 50);
+    (where == SynthDistractorDepth::kBehind ? behind : in_front) = sum / n;
+  }
+  // The target walks 3 m away.
+  EXPECT_GT(behind, 3.5);
+  EXPECT_LT(in_front, 2.5);
 }
 
 }  // namespace
