@@ -74,7 +74,7 @@ int RunSynth(const SynthOptions& options) {
     return 0;
   }
   tracking::SynthSpec spec =
-      options.demo ? tracking::DemoSpec() : tracking::RandomSpec(options.seed);
+      options.demo ? tracking::DemoSpec() : tracking::FamilySpec(options.seed);
   if (options.frames > 0) spec.num_frames = options.frames;
   tracking::WriteSynthSequence(spec, out, progress);
   bar.Finish(out.string());
@@ -90,7 +90,7 @@ void RegisterSynthCommand(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "synth", "Render synthetic RGBD sequences with exact ground truth in PTB format");
   sub->add_option("--out", options->out, "Output folder (the sequence, or the suite's root)");
-  sub->add_option("--seed", options->seed, "Seed of a random scene (same seed, same frames)")
+  sub->add_option("--seed", options->seed, "Seed of a randomized scene (same seed, same frames); with --random, the first seed")
       ->capture_default_str();
   sub->add_flag("--suite", options->suite,
                 "Write the built-in suite: DIR/<seq>/ for every sequence + DIR/manifest.json");

@@ -17,6 +17,8 @@ namespace {
 
 using Eigen::Vector3d;
 
+// Uniform numbers from std::mt19937_64, converted here for portability (the
+// standard distributions differ between standard libraries).
 class Draw {
  public:
   explicit Draw(uint64_t seed) : engine_(seed) {}

@@ -24,12 +24,6 @@ std::vector<SynthSpec> BuiltInSuite();
 // cabinet that hides them completely for a moment (150 frames).
 SynthSpec DemoSpec();
 
-// A random but well-posed scene for `rgbdtrack synth --seed N`: target kind,
-// size, path, speed, occlusion, camera motion, clutter, distractor and light
-// drawn from `seed` (named "synth_<seed>"); the target is visible in frame
-// 0. Sizes and speeds are left to measurement (kAuto).
-SynthSpec RandomSpec(uint64_t seed);
-
 // Writes every spec to dir/<spec.name>/ (WriteSynthSequence) with `threads`
 // sequences rendered at once, then dir/manifest.json with the measured
 // categories, in the order of `specs`. Progress is the fraction of all

@@ -113,25 +113,6 @@ TEST(SynthSuiteTest, DemoSpecIsAPersonWhoDisappearsBehindSomething) {
   EXPECT_LE(summary->stats.no_box_frames, 60);
 }
 
-TEST(SynthSuiteTest, RandomSpecsAreValidDeterministicAndStartVisible) {
-  std::set<std::string> kinds;
-  for (uint64_t seed = 1; seed <= 10; ++seed) {
-    const SynthSpec a = RandomSpec(seed), b = RandomSpec(seed);
-    EXPECT_TRUE(a.Check()) << seed;
-    EXPECT_EQ(a.name, "synth_" + std::to_string(seed));
-    EXPECT_EQ(a.seed, seed);
-    EXPECT_EQ(a.path, b.path);
-    EXPECT_EQ(a.target_speed, b.target_speed);
-    EXPECT_EQ(a.Categories(), b.Categories());
-    kinds.insert(a.Categories()[0]);
-    const SynthTruth t = SynthScene(a.WithImageSize(320, 240)).RenderTruth(0);
-    ASSERT_TRUE(t.box.has_value()) << seed;
-    EXPECT_GE(t.visible_fraction, 0.95) << seed;
-  }
-  EXPECT_EQ(kinds.size(), 3u);
-  EXPECT_NE(RandomSpec(1).path, RandomSpec(2).path);
-}
-
 // Short sequences so that the test stays fast; the same code writes the
 // whole suite.
 std::vector<SynthSpec> SmallSpecs() {
