@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tracking/core/text_io.h"
+#include "tracking/synth/synth_scene_internal.h"
 #include "tracking/synth/synth_suite.h"
 
 namespace rgbd::tracking {
@@ -17,23 +18,10 @@ namespace {
 
 using Eigen::Vector3d;
 
-// Uniform numbers from std::mt19937_64, converted here for portability (the
-// standard distributions differ between standard libraries).
-class Draw {
- public:
-  explicit Draw(uint64_t seed) : engine_(seed) {}
-  double operator()() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double operator()(double a, double b) { return a + (b - a) * (*this)(); }
-  // Log-uniform in [a, b], a > 0: as many small values as large ones.
-  double Log(double a, double b) { return a * std::pow(b / a, (*this)()); }
-  bool Chance(double p) { return (*this)() < p; }
-  int Int(int lo, int hi) {
-    return lo + std::min(hi - lo, static_cast<int>((*this)() * (hi - lo + 1)));
-  }
+using synth_internal::Rng;
 
- private:
-  std::mt19937_64 engine_;
-};
+// Log-uniform in [a, b], a > 0: as many small values as large ones.
+double LogUniform(Rng& rng, double a, double b) { return a * std::pow(b / a, rng.Uniform()); }
 
 // Stratified draws: in every block of pattern.size() consecutive seeds
 // (1-10, 11-20, ...) each entry of `pattern` is taken exactly once, in an
@@ -42,7 +30,7 @@ class Draw {
 int Stratified(uint64_t seed, uint64_t salt, std::vector<int> pattern) {
   const uint64_t n = pattern.size();
   const uint64_t index = seed > 0 ? seed - 1 : 0;
-  Draw shuffle(SynthHash(index / n, salt));
+  Rng shuffle(SynthHash(index / n, salt));
   for (size_t i = pattern.size() - 1; i > 0; --i) {
     std::swap(pattern[i], pattern[static_cast<size_t>(shuffle.Int(0, static_cast<int>(i)))]);
   }
@@ -112,8 +100,8 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   // people, 3 animals, 3 objects in ten; 7 without occlusion, 5 partial,
   // 5 full and 3 gradual in twenty): redrawing the rest until the scene is
   // well posed must not favour what is easier to pose.
-  Draw head(SynthHash(seed, 0xFA111E5));
-  Draw d(SynthHash(seed, 0xFA111E6, static_cast<uint64_t>(attempt)));
+  Rng head(SynthHash(seed, 0xFA111E5));
+  Rng d(SynthHash(seed, 0xFA111E6, static_cast<uint64_t>(attempt)));
   SynthSpec s;
   s.name = FamilyName(seed);
   s.seed = seed;
@@ -136,11 +124,11 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   const double fx = s.camera.fx;
   double depth = 3.0;
   if (s.target == SynthTargetKind::kHuman) {
-    s.target_scale = d(0.55, 1.15);
-    depth = d(2.2, 4.9);
+    s.target_scale = d.Uniform(0.55, 1.15);
+    depth = d.Uniform(2.2, 4.9);
   } else {
-    const double height_px = d.Log(20.0, 240.0);
-    depth = s.target == SynthTargetKind::kAnimal ? d(1.2, 4.8) : d(0.9, 5.0);
+    const double height_px = LogUniform(d, 20.0, 240.0);
+    depth = s.target == SynthTargetKind::kAnimal ? d.Uniform(1.2, 4.8) : d.Uniform(0.9, 5.0);
     const double lo = s.target == SynthTargetKind::kAnimal ? 0.35 : 0.25;
     const double hi = s.target == SynthTargetKind::kAnimal ? 1.6 : 2.5;
     s.target_scale = std::clamp(height_px * depth / (fx * NaturalHeight(s.target)), lo, hi);
@@ -155,7 +143,7 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   // occlusion_time_s, so the target must move across it).
   s.occlusion = static_cast<SynthOcclusion>(Stratified(
       seed, 0xC2, {0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 3, 3, 3}));
-  s.occlusion_time_s = d(0.8, 2.8);
+  s.occlusion_time_s = d.Uniform(0.8, 2.8);
   switch (s.occlusion) {
     case SynthOcclusion::kPartial:
       s.occlusion_frames = d.Int(8, 45);
@@ -176,8 +164,8 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
 
   // Speed in the image: a quarter of the sequences slow (under 2 px a
   // frame), the rest up to 40 px, more of them slow than fast.
-  double speed_px = d.Chance(0.25) ? d(0.0, 2.0) : 2.0 + 38.0 * std::pow(d(), 1.6);
-  if (s.occlusion == SynthOcclusion::kGradual) speed_px = std::min(speed_px, d(0.0, 3.0));
+  double speed_px = d.Chance(0.25) ? d.Uniform(0.0, 2.0) : 2.0 + 38.0 * std::pow(d.Uniform(), 1.6);
+  if (s.occlusion == SynthOcclusion::kGradual) speed_px = std::min(speed_px, d.Uniform(0.0, 3.0));
   const double max_speed = s.target == SynthTargetKind::kHuman ? 4.0 : 5.0;
   s.target_speed = std::min(max_speed, speed_px * depth * s.fps / fx);
   f->speed_px = s.target_speed * fx / (depth * s.fps);
@@ -185,43 +173,43 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   // The path. Long enough for the whole sequence at that speed: back and
   // forth across the view, turning sharply at the ends.
   const double height =
-      walker ? 0.0 : (d.Chance(0.2) ? 0.2 * s.target_scale + 0.05 : d(0.5, 1.6));
+      walker ? 0.0 : (d.Chance(0.2) ? 0.2 * s.target_scale + 0.05 : d.Uniform(0.5, 1.6));
   const double run = s.target_speed * s.num_frames / s.fps;
-  const double u_path = d();
+  const double u_path = d.Uniform();
   std::string path_kind;
   if (s.occlusion != SynthOcclusion::kNone || u_path < 0.45) {
     path_kind = "across";
-    const double a = d(0.3, 0.45) * depth;
+    const double a = d.Uniform(0.3, 0.45) * depth;
     const double sign = d.Chance(0.5) ? 1.0 : -1.0;
     s.path = {Vector3d(-sign * a, depth, height)};
     double length = 0.0;
     for (int leg = 0; leg < 10 && length < run; ++leg) {
-      const double x = (leg % 2 == 0 ? sign : -sign) * a * d(0.7, 1.0);
-      const Vector3d next(x, depth + d(-0.3, 0.3), height);
+      const double x = (leg % 2 == 0 ? sign : -sign) * a * d.Uniform(0.7, 1.0);
+      const Vector3d next(x, depth + d.Uniform(-0.3, 0.3), height);
       length += (next - s.path.back()).norm();
       s.path.push_back(next);
     }
   } else if (u_path < 0.65) {
     path_kind = "depth";
-    const double near = std::max(walker ? 1.8 : 0.9, depth - d(0.8, 2.0));
-    const double far = std::min(walker ? 4.9 : 5.2, depth + d(0.5, 1.5));
-    const double x = d(-0.3, 0.3) * depth;
+    const double near = std::max(walker ? 1.8 : 0.9, depth - d.Uniform(0.8, 2.0));
+    const double far = std::min(walker ? 4.9 : 5.2, depth + d.Uniform(0.5, 1.5));
+    const double x = d.Uniform(-0.3, 0.3) * depth;
     s.path = {Vector3d(x, far, height), Vector3d(-0.5 * x, near, height)};
     if (d.Chance(0.5)) std::reverse(s.path.begin(), s.path.end());
-    s.target_speed = std::min(s.target_speed, d(0.3, 2.5));
+    s.target_speed = std::min(s.target_speed, d.Uniform(0.3, 2.5));
   } else if (u_path < 0.9) {
     path_kind = "wander";
-    s.path = {Vector3d(d(-0.3, 0.3) * depth, depth, height)};
+    s.path = {Vector3d(d.Uniform(-0.3, 0.3) * depth, depth, height)};
     double length = 0.0;
     for (int i = 0; i < 10 && (i < 3 || length < run); ++i) {
-      const double y = d(std::max(walker ? 1.8 : 0.9, depth - 1.2), depth + 1.2);
-      const Vector3d next(d(-0.38, 0.38) * y, y, walker ? 0.0 : d(0.5, 1.6));
+      const double y = d.Uniform(std::max(walker ? 1.8 : 0.9, depth - 1.2), depth + 1.2);
+      const Vector3d next(d.Uniform(-0.38, 0.38) * y, y, walker ? 0.0 : d.Uniform(0.5, 1.6));
       length += (next - s.path.back()).norm();
       s.path.push_back(next);
     }
   } else {
     path_kind = "still";
-    s.path = {Vector3d(d(-0.3, 0.3) * depth, depth, height)};
+    s.path = {Vector3d(d.Uniform(-0.3, 0.3) * depth, depth, height)};
     s.target_speed = 0.0;
   }
   for (Vector3d& p : s.path) p = Inside(p, walker);
@@ -229,11 +217,11 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   if (path_kind != "across") f->speed_px = s.target_speed * fx / (depth * s.fps);
 
   if (s.target == SynthTargetKind::kRigid) {
-    if (d.Chance(0.7)) s.spin_deg_per_s = d(-180.0, 180.0);
-    if (d.Chance(0.4)) s.tumble_deg_per_s = d(-120.0, 120.0);
+    if (d.Chance(0.7)) s.spin_deg_per_s = d.Uniform(-180.0, 180.0);
+    if (d.Chance(0.4)) s.tumble_deg_per_s = d.Uniform(-120.0, 120.0);
     if (height < 0.5 && d.Chance(0.6)) {
-      s.bounce_height_m = d(0.05, 0.4);
-      s.bounce_period_s = d(0.3, 1.2);
+      s.bounce_height_m = d.Uniform(0.05, 0.4);
+      s.bounce_period_s = d.Uniform(0.3, 1.2);
     }
   }
 
@@ -242,8 +230,8 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   f->clutter = s.clutter;
   f->distractor = s.distractor;
   if (d.Chance(0.3)) {
-    s.illumination_change = d(0.1, 0.6);
-    s.illumination_period_s = d(1.0, 6.0);
+    s.illumination_change = d.Uniform(0.1, 0.6);
+    s.illumination_period_s = d.Uniform(1.0, 6.0);
   }
   f->illumination_change = s.illumination_change;
 
@@ -253,35 +241,35 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   SynthCameraMotion& m = s.camera_motion;
   // From a robot's height to a tall person's hand, aimed near the target's
   // middle in the first frame (not centred on it).
-  m.position.z() = d(0.6, 1.8);
+  m.position.z() = d.Uniform(0.6, 1.8);
   const double middle = s.target == SynthTargetKind::kHuman    ? 0.9 * s.target_scale
                         : s.target == SynthTargetKind::kAnimal ? 0.3 * s.target_scale
                                                                : s.path.front().z();
   const Vector3d start = s.path.front();
   m.pitch_deg = std::atan2(m.position.z() - middle, start.y()) * 180.0 / 3.14159265358979323846 +
-                d(-6.0, 6.0);
-  m.yaw_deg = d(-8.0, 8.0);
+                d.Uniform(-6.0, 6.0);
+  m.yaw_deg = d.Uniform(-8.0, 8.0);
   std::string camera;
   const auto add = [&camera](const char* what) {
     camera += camera.empty() ? what : std::string("+") + what;
   };
   if (d.Chance(0.5)) {
     if (d.Chance(0.4)) {
-      m.pan_amplitude_deg = d.Log(3.0, 30.0);
-      m.pan_period_s = d(1.5, 8.0);
+      m.pan_amplitude_deg = LogUniform(d, 3.0, 30.0);
+      m.pan_period_s = d.Uniform(1.5, 8.0);
       add("pan");
     }
     if (d.Chance(0.3)) {
-      m.dolly_amplitude = Vector3d(d(0.1, 0.8), d(-0.3, 0.3), d(-0.1, 0.1));
-      m.dolly_period_s = d(2.0, 8.0);
+      m.dolly_amplitude = Vector3d(d.Uniform(0.1, 0.8), d.Uniform(-0.3, 0.3), d.Uniform(-0.1, 0.1));
+      m.dolly_period_s = d.Uniform(2.0, 8.0);
       add("dolly");
     }
     if (d.Chance(0.4)) {
-      m.follow = d(0.05, 0.35);
+      m.follow = d.Uniform(0.05, 0.35);
       add("follow");
     }
     if (camera.empty() || d.Chance(0.4)) {
-      m.shake_deg = d.Log(0.2, 3.0);
+      m.shake_deg = LogUniform(d, 0.2, 3.0);
       add("shake");
     }
   }
@@ -290,26 +278,26 @@ SynthSpec DrawFamilySpec(uint64_t seed, int attempt, SynthFactors* f) {
   // The sensor: Kinect noise from clean to poor, at times a short range
   // that loses a far target's depth altogether.
   SynthDepthNoise& n = s.depth_noise;
-  n.noise_coefficient *= d(0.8, 2.5);
-  n.dropout_probability = d.Log(0.001, 0.05);
-  n.edge_hole_probability = d(0.2, 0.9);
-  n.max_range_m = d.Chance(0.1) ? d(3.5, 5.0) : d(5.0, 8.0);
+  n.noise_coefficient *= d.Uniform(0.8, 2.5);
+  n.dropout_probability = LogUniform(d, 0.001, 0.05);
+  n.edge_hole_probability = d.Uniform(0.2, 0.9);
+  n.max_range_m = d.Chance(0.1) ? d.Uniform(3.5, 5.0) : d.Uniform(5.0, 8.0);
   f->depth_dropout = n.dropout_probability;
-  s.color_noise.sigma = d(0.5, 8.0);
-  s.color_noise.blur_sigma = d(0.3, 1.8);
+  s.color_noise.sigma = d.Uniform(0.5, 8.0);
+  s.color_noise.blur_sigma = d.Uniform(0.3, 1.8);
   f->color_noise = s.color_noise.sigma;
 
   // What real Kinect footage adds (tum_fr1 sequences): motion blur from a
   // hand-held camera, black or shiny targets the depth sensor barely reads.
-  if (d.Chance(0.35)) s.motion_blur = d(0.2, 0.9);
+  if (d.Chance(0.35)) s.motion_blur = d.Uniform(0.2, 0.9);
   if (d.Chance(0.15)) {
     s.dark_target = true;
-    s.dark_target_gain = d(0.1, 0.35);
-    s.target_depth_dropout = d(0.4, 0.95);
+    s.dark_target_gain = d.Uniform(0.1, 0.35);
+    s.target_depth_dropout = d.Uniform(0.4, 0.95);
   } else if (d.Chance(0.15)) {
-    s.target_depth_dropout = d(0.05, 0.3);
+    s.target_depth_dropout = d.Uniform(0.05, 0.3);
   }
-  const double u_distractor = d();
+  const double u_distractor = d.Uniform();
   s.distractor_depth = u_distractor < 0.4   ? SynthDistractorDepth::kBehind
                        : u_distractor < 0.7 ? SynthDistractorDepth::kNear
                                             : SynthDistractorDepth::kInFront;
