@@ -1,6 +1,7 @@
 # The trackers behind one interface: the paper's baseline (HOG, SVM, flow,
 # depth model), OpenCV's trackers, CT; batch tracking; the 3D view's points.
 add_library(rgbd_tracking_trackers
+  baseline_params.cc
   baseline_tracker.cc
   ct_tracker.cc
   depth_model.cc
@@ -20,4 +21,5 @@ target_link_libraries(rgbd_tracking_trackers
     opencv_video
     rgbd::vlfeat
     rgbd::liblinear
+    nlohmann_json::nlohmann_json
 )

@@ -13,6 +13,13 @@
 #include "tracking/io/dataset.h"
 
 namespace rgbd::tracking {
+namespace {
+
+std::unique_ptr<Tracker> Create(const TrackerFactory& factory, const std::string& name) {
+  return factory ? factory(name) : CreateTracker(name);
+}
+
+}  // namespace
 
 double TrackTiming::Fps() const {
   return update_seconds > 0.0 ? updates / update_seconds : 0.0;
@@ -74,7 +81,7 @@ TrackJob::TrackJob(TrackJobOptions options) : options_(std::move(options)) {}
 std::optional<TrackRun> TrackJob::Run(const ProgressCallback& progress) const {
   if (!options_.Check()) throw std::invalid_argument("TrackJob: invalid options");
   // The tracker first: a misspelt name is reported before any file is read.
-  std::unique_ptr<Tracker> tracker = CreateTracker(options_.tracker);
+  std::unique_ptr<Tracker> tracker = Create(options_.create_tracker, options_.tracker);
   std::unique_ptr<Sequence> sequence = Sequence::Open(options_.sequence_dir);
   std::optional<TrackRun> run = RunTracker(*tracker, *sequence, progress);
   if (run && !options_.results_file.empty()) {
@@ -101,7 +108,7 @@ std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progr
   std::set<std::string> seen;
   for (const std::string& name : options_.trackers) {
     // Creating one checks the name (and gives its canonical spelling).
-    const std::string canonical = CreateTracker(name)->Name();
+    const std::string canonical = Create(options_.create_tracker, name)->Name();
     if (!seen.insert(canonical).second) {
       throw std::invalid_argument("tracker \"" + canonical + "\" is given twice");
     }
@@ -123,7 +130,7 @@ std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progr
         for (int t = 0; t < num_trackers; ++t) {
           // Also tells whether the job was cancelled before the next tracker.
           if (!sequence_progress(static_cast<double>(t) / num_trackers)) return false;
-          std::unique_ptr<Tracker> tracker = CreateTracker(report.trackers[t]);
+          std::unique_ptr<Tracker> tracker = Create(options_.create_tracker, report.trackers[t]);
           const std::optional<TrackRun> run =
               RunTracker(*tracker, *sequence, [&](double done) {
                 return sequence_progress((t + done) / num_trackers);

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +51,10 @@ std::optional<TrackRun> RunTracker(Tracker& tracker,
                                    Sequence& sequence,
                                    const ProgressCallback& progress = {});
 
+// Makes the tracker of a name (a tuned baseline, say); an empty factory
+// means CreateTracker. Its Name() names the results.
+using TrackerFactory = std::function<std::unique_ptr<Tracker>(const std::string& name)>;
+
 struct TrackJobOptions {
   // A name of TrackerNames(), any case.
   std::string tracker;
@@ -56,6 +62,8 @@ struct TrackJobOptions {
   std::filesystem::path sequence_dir;
   // The PTB results file; empty: not written.
   std::filesystem::path results_file;
+  // Empty: CreateTracker.
+  TrackerFactory create_tracker;
 
   // Non-empty tracker and sequence_dir.
   bool Check() const;
@@ -86,6 +94,9 @@ struct TrackBatchOptions {
   // and its own Sequence (frames are not shared between threads); 0: one
   // per core.
   int num_threads = 1;
+  // Empty: CreateTracker. Called on the workers, once per tracker and
+  // sequence, so it must be safe to call from several threads at once.
+  TrackerFactory create_tracker;
 
   // Non-empty folders and trackers, num_threads >= 0.
   bool Check() const;

@@ -1,5 +1,6 @@
 # One test binary per source file of tracking/trackers/.
 foreach(name
+    baseline_params
     baseline_tracker
     ct_tracker
     depth_model
