@@ -1,11 +1,14 @@
 # The Qt-free core, one library per concern. The link lines keep the
-# direction core <- io <- {trackers, eval, synth}; trackers, eval and synth do
-# not use each other (tests/tracking/layering_test.py checks the includes).
+# direction core <- io <- {trackers, eval, synth} <- tune; trackers, eval and
+# synth do not use each other, and tune (which scores trackers as eval does)
+# is the one place that uses both (tests/layering_check.cmake checks the
+# includes).
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(trackers)
 add_subdirectory(eval)
 add_subdirectory(synth)
+add_subdirectory(tune)
 
 # What the layers above tracking/ (annotation, ui, app) link.
 add_library(rgbd_tracking INTERFACE)
@@ -16,4 +19,5 @@ target_link_libraries(rgbd_tracking
     rgbd_tracking_trackers
     rgbd_tracking_eval
     rgbd_tracking_synth
+    rgbd_tracking_tune
 )

@@ -1,0 +1,12 @@
+# Choosing the baseline's values on a tune split: K configurations scored in
+# one pass over the frames, and the coordinate search around them.
+add_library(rgbd_tracking_tune
+  config_evaluation.cc
+  coordinate_search.cc
+  tune_job.cc
+)
+target_link_libraries(rgbd_tracking_tune
+  PUBLIC
+    rgbd_tracking_trackers
+    rgbd_tracking_eval
+)
