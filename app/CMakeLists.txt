@@ -6,6 +6,7 @@ add_executable(rgbdtrack
   info_command.cc
   eval_command.cc
   track_command.cc
+  tune_command.cc
   effort_command.cc
   keys_command.cc
 )

@@ -19,6 +19,7 @@ void RegisterSynthCommand(CLI::App& app, Action& action);
 void RegisterInfoCommand(CLI::App& app, Action& action);
 void RegisterEvalCommand(CLI::App& app, Action& action);
 void RegisterTrackCommand(CLI::App& app, Action& action);
+void RegisterTuneCommand(CLI::App& app, Action& action);
 void RegisterEffortCommand(CLI::App& app, Action& action);
 void RegisterKeysCommand(CLI::App& app, Action& action);
 void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);

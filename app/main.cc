@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   rgbd::app::RegisterInfoCommand(app, action);
   rgbd::app::RegisterEvalCommand(app, action);
   rgbd::app::RegisterTrackCommand(app, action);
+  rgbd::app::RegisterTuneCommand(app, action);
   rgbd::app::RegisterEffortCommand(app, action);
   rgbd::app::RegisterKeysCommand(app, action);
 

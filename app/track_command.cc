@@ -3,7 +3,9 @@
 // which users' scripts read.
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +14,10 @@
 
 #include "app/command.h"
 #include "app/progress_bar.h"
+#include "tracking/core/data_error.h"
+#include "tracking/core/logging.h"
+#include "tracking/core/text_io.h"
+#include "tracking/trackers/baseline_params.h"
 #include "tracking/trackers/track_job.h"
 #include "tracking/trackers/tracker.h"
 
@@ -23,8 +29,39 @@ struct TrackOptions {
   std::string sequence;
   std::string dataset;
   std::string out;
+  std::string params;
   int threads = 1;
 };
+
+// With --params: the named baseline variants with the file's values (each
+// variant's defaults overridden by the file), checked before any frame is
+// read; without: empty (CreateTracker).
+tracking::TrackerFactory TrackerFactoryFor(const TrackOptions& options) {
+  if (options.params.empty()) return {};
+  const tracking::BaselineParameterFile file =
+      tracking::ReadBaselineParameterFile(options.params);
+  std::map<std::string, tracking::BaselineOptions> variants;
+  for (const std::string& name : options.trackers) {
+    const std::string key = tracking::ToLower(name);
+    if (!tracking::IsBaselineVariant(key)) {
+      throw std::invalid_argument("--params sets the baseline's values; \"" + name +
+                                  "\" is not a baseline variant (rgb, rgbd, rgbocc, rgbdocc)");
+    }
+    if (key != file.tracker) {
+      tracking::LogWarning(options.params + ": the values were chosen for " + file.tracker +
+                           " and are applied to " + key);
+    }
+    try {
+      variants[key] =
+          tracking::ApplyBaselineParameters(tracking::BaselineVariant(key), file.parameters);
+    } catch (const std::invalid_argument& e) {
+      throw tracking::DataError(options.params, e.what());
+    }
+  }
+  return [variants](const std::string& name) {
+    return tracking::CreateTunedBaselineTracker(name, variants.at(tracking::ToLower(name)));
+  };
+}
 
 std::string FormatFps(double fps) {
   std::ostringstream text;
@@ -48,6 +85,7 @@ int RunSequence(const TrackOptions& options) {
   job.tracker = options.trackers.front();
   job.sequence_dir = options.sequence;
   job.results_file = options.out;
+  job.create_tracker = TrackerFactoryFor(options);
   ProgressBar bar("track " + job.tracker);
   const std::optional<tracking::TrackRun> run =
       tracking::TrackJob(job).Run([&bar](double fraction) {
@@ -67,6 +105,7 @@ int RunDataset(const TrackOptions& options) {
   job.trackers = options.trackers;
   job.results_dir = options.out;
   job.num_threads = options.threads;
+  job.create_tracker = TrackerFactoryFor(options);
   ProgressBar bar("track");
   const std::optional<tracking::TrackBatchReport> report =
       tracking::TrackBatchJob(job).Run([&bar](double fraction) {
@@ -117,6 +156,12 @@ void RegisterTrackCommand(CLI::App& app, Action& action) {
                   "With --sequence: the results FILE; with --dataset: RESDIR, "
                   "written as RESDIR/<tracker>/<seq>.txt")
       ->required();
+  sub->add_option("--params",
+                  options->params,
+                  "A parameter file ({\"tracker\": ..., \"parameters\": {...}}, as "
+                  "`rgbdtrack tune` writes it): its values override the defaults of the "
+                  "baseline variants given (only baseline variants)")
+      ->check(CLI::ExistingFile);
   sub->add_option("--threads",
                   options->threads,
                   "With --dataset: sequences tracked in parallel (0: one per core)")

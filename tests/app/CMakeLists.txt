@@ -30,3 +30,9 @@ if(RGBD_BUILD_GUI)
     RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(app_keys_command_test rgbdtrack)
 endif()
+
+rgbd_test(NAME app_tune_command_test SOURCES tune_command_test.cc LIBS rgbd_tracking)
+target_compile_definitions(app_tune_command_test PRIVATE
+  RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+  RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_tune_command_test rgbdtrack)
