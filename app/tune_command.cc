@@ -46,9 +46,17 @@ void Validate(const TuneOptions& options) {
   if (options.dataset.empty()) throw CLI::RequiredError("--dataset");
   if (options.out.empty()) throw CLI::RequiredError("--out");
   if (!tracking::IsBaselineVariant(options.tracker)) {
-    throw CLI::ValidationError("--tracker",
-                               "a baseline variant: rgb, rgbd, rgbocc or rgbdocc, not \"" +
-                                   options.tracker + "\"");
+    throw CLI::ValidationError(
+        "--tracker",
+        "a baseline variant: rgb, rgbd, rgbocc or rgbdocc, not \"" + options.tracker +
+            "\"");
+  }
+  for (std::size_t i = 0; i < options.params.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (options.params[i] == options.params[j]) {
+        throw CLI::ValidationError("--params", options.params[i] + " is given twice");
+      }
+    }
   }
 }
 
@@ -61,8 +69,9 @@ int ListParameters() {
     const char* kind = p.kind == tracking::ParameterKind::kBool      ? "bool"
                        : p.kind == tracking::ParameterKind::kInteger ? "int"
                                                                      : "real";
-    std::cout << (searched ? "*" : "") << p.name << '\t' << tracking::FormatNumber(p.get(defaults))
-              << "\t[" << tracking::FormatNumber(p.lo) << ", " << tracking::FormatNumber(p.hi)
+    std::cout << (searched ? "*" : "") << p.name << '\t'
+              << tracking::FormatNumber(p.get(defaults)) << "\t["
+              << tracking::FormatNumber(p.lo) << ", " << tracking::FormatNumber(p.hi)
               << "]\t" << kind << '\t' << p.description << '\n';
   }
   return 0;
@@ -124,48 +133,69 @@ void RegisterTuneCommand(CLI::App& app, Action& action) {
       "Choose the baseline's values on a tune split by coordinate search; writes "
       "OUT/params.json (for `track --params`) and OUT/tune_log.tsv");
   sub->footer(
-      "The dataset must be a tune split (e.g. `rgbdtrack synth --split tune`), never the data\n"
-      "you report: values chosen on a test split measure nothing. Each parameter of --params\n"
-      "in turn: its value times 0.5, 0.7, 1.4 and 2 (thresholds and rates in [0, 1] also\n"
-      "+-0.1 and +-0.2, small integers +-1, switches flipped), clamped to its range, all\n"
-      "tracked in one pass over the frames beside the current value; the best replaces the\n"
-      "current one only when its success (overlap >= 0.5, all frames pooled, as `eval`) is\n"
-      "higher by --min-gain points. --list-params shows the parameters and their ranges.");
-  sub->add_option("--dataset", options->dataset,
+      "The dataset must be a tune split (e.g. `rgbdtrack synth --split tune`), never the "
+      "data\n"
+      "you report: values chosen on a test split measure nothing. Each parameter of "
+      "--params\n"
+      "in turn: its value times 0.5, 0.7, 1.4 and 2 (thresholds and rates in [0, 1] "
+      "also\n"
+      "+-0.1 and +-0.2, small integers +-1, switches flipped), clamped to its range, "
+      "all\n"
+      "tracked in one pass over the frames beside the current value; the best replaces "
+      "the\n"
+      "current one only when its success (overlap >= 0.5, all frames pooled, as `eval`) "
+      "is\n"
+      "higher by --min-gain points. --list-params shows the parameters and their "
+      "ranges.");
+  sub->add_option("--dataset",
+                  options->dataset,
                   "The tune split: DIR/<seq>/ and DIR/manifest.json (or manifest.csv)");
   sub->add_option("--out", options->out, "Folder for params.json and tune_log.tsv");
-  sub->add_option("--tracker", options->tracker,
+  sub->add_option("--tracker",
+                  options->tracker,
                   "The baseline variant to tune: rgb, rgbd, rgbocc or rgbdocc")
       ->capture_default_str();
   std::string defaults;
   for (const std::string& name : tracking::DefaultTuneParameters()) {
     defaults += (defaults.empty() ? "" : ",") + name;
   }
-  sub->add_option("--params", options->params,
-                  "Parameters to search, comma-separated, in this order (default: " + defaults +
-                      ")")
+  sub->add_option("--params",
+                  options->params,
+                  "Parameters to search, comma-separated, in this order (default: " +
+                      defaults + ")")
       ->delimiter(',');
-  sub->add_option("--start", options->start,
-                  "A parameter file whose values replace the variant's defaults at the start")
+  sub->add_option(
+         "--start",
+         options->start,
+         "A parameter file whose values replace the variant's defaults at the start")
       ->check(CLI::ExistingFile);
-  sub->add_option("--rounds", options->rounds,
-                  "Passes over the parameters; a pass that changes nothing ends the search")
+  sub->add_option(
+         "--rounds",
+         options->rounds,
+         "Passes over the parameters; a pass that changes nothing ends the search")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--min-gain", options->min_gain,
-                  "Points of success a value must gain over the current one to replace it")
+  sub->add_option(
+         "--min-gain",
+         options->min_gain,
+         "Points of success a value must gain over the current one to replace it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  sub->add_option("--sequences", options->sequences,
-                  "Use only the first N sequences of the dataset (0: all), for quick runs")
+  sub->add_option(
+         "--sequences",
+         options->sequences,
+         "Use only the first N sequences of the dataset (0: all), for quick runs")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  sub->add_option("--threads", options->threads,
-                  "Sequences tracked in parallel (0: one per core); each holds one tracker per "
-                  "value tried")
+  sub->add_option(
+         "--threads",
+         options->threads,
+         "Sequences tracked in parallel (0: one per core); each holds one tracker per "
+         "value tried")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  sub->add_flag("--list-params", options->list,
+  sub->add_flag("--list-params",
+                options->list,
                 "List the tunable parameters (default, range, kind) and exit");
   sub->callback([&action, options] {
     Validate(*options);

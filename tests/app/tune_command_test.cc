@@ -55,19 +55,21 @@ test::TempDir* TuneCommandTest::dir_ = nullptr;
 
 int BoxesAfterFirstFrame(const fs::path& results_file) {
   int boxes = 0;
-  const std::vector<tracking::TrackResult> results = tracking::ReadTrackerResults(results_file);
+  const std::vector<tracking::TrackResult> results =
+      tracking::ReadTrackerResults(results_file);
   for (std::size_t i = 1; i < results.size(); ++i) boxes += results[i].box.has_value();
   return boxes;
 }
 
 TEST_F(TuneCommandTest, TuneWritesParamsThatTrackApplies) {
   const fs::path out = out_ / "tuned";
-  const CommandRun run = RunRgbdtrack("tune --dataset " + Dataset().string() + " --out " +
-                                      out.string() +
-                                      " --params alpha,lost_confidence --rounds 1 --min-gain 0 "
-                                      "--threads 1");
+  const CommandRun run =
+      RunRgbdtrack("tune --dataset " + Dataset().string() + " --out " + out.string() +
+                   " --params alpha,lost_confidence --rounds 1 --min-gain 0 "
+                   "--threads 1");
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.out.find("rgbdocc on 2 sequences: success "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("rgbdocc on 2 sequences: success "), std::string::npos)
+      << run.out;
   EXPECT_NE(run.out.find("wrote " + (out / "params.json").string()), std::string::npos)
       << run.out;
   const tracking::BaselineParameterFile params =
@@ -78,9 +80,9 @@ TEST_F(TuneCommandTest, TuneWritesParamsThatTrackApplies) {
   ASSERT_EQ(log.size(), 1u + 5u + 9u) << test::ReadFile(out / "tune_log.tsv");
   EXPECT_EQ(log[1].rfind("1\talpha\t0.25\t", 0), 0u) << log[1];
 
-  const CommandRun tracked =
-      RunRgbdtrack("track --tracker rgbdocc --dataset " + Dataset().string() + " --out " +
-                   (out_ / "results").string() + " --params " + (out / "params.json").string());
+  const CommandRun tracked = RunRgbdtrack(
+      "track --tracker rgbdocc --dataset " + Dataset().string() + " --out " +
+      (out_ / "results").string() + " --params " + (out / "params.json").string());
   ASSERT_EQ(tracked.status, 0) << tracked.output;
   EXPECT_TRUE(tracking::IsFile(out_ / "results" / "rgbdocc" / "a.txt"));
 }
@@ -94,9 +96,9 @@ TEST_F(TuneCommandTest, TrackParamsChangeTheBoxes) {
   const CommandRun plain = RunRgbdtrack("track --tracker rgbd --sequence " + sequence +
                                         " --out " + (out_ / "plain.txt").string());
   ASSERT_EQ(plain.status, 0) << plain.output;
-  const CommandRun lost =
-      RunRgbdtrack("track --tracker rgbd --sequence " + sequence + " --out " +
-                   (out_ / "lost.txt").string() + " --params " + (out_ / "lost.json").string());
+  const CommandRun lost = RunRgbdtrack("track --tracker rgbd --sequence " + sequence +
+                                       " --out " + (out_ / "lost.txt").string() +
+                                       " --params " + (out_ / "lost.json").string());
   ASSERT_EQ(lost.status, 0) << lost.output;
   EXPECT_GT(BoxesAfterFirstFrame(out_ / "plain.txt"), kFrames / 2);
   EXPECT_EQ(BoxesAfterFirstFrame(out_ / "lost.txt"), 0);
@@ -111,11 +113,12 @@ TEST_F(TuneCommandTest, TrackParamsChangeTheBoxes) {
 
 TEST_F(TuneCommandTest, BadInputIsOneClearMessage) {
   tracking::WriteBaselineParameterFile(out_ / "p.json", {"rgbdocc", {{"alpha", 0.7}}});
-  CommandRun run = RunRgbdtrack("track --tracker kcf --sequence " + (Dataset() / "a").string() +
-                                " --out " + (out_ / "k.txt").string() + " --params " +
-                                (out_ / "p.json").string());
+  CommandRun run = RunRgbdtrack(
+      "track --tracker kcf --sequence " + (Dataset() / "a").string() + " --out " +
+      (out_ / "k.txt").string() + " --params " + (out_ / "p.json").string());
   EXPECT_NE(run.status, 0);
-  EXPECT_NE(run.err.find("\"kcf\" is not a baseline variant"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("\"kcf\" is not a baseline variant"), std::string::npos)
+      << run.err;
   EXPECT_FALSE(tracking::IsFile(out_ / "k.txt"));
 
   test::WriteFile(out_ / "broken.json", "{\"parameters\": {\"alpha\": 0.5,}}");
@@ -123,7 +126,8 @@ TEST_F(TuneCommandTest, BadInputIsOneClearMessage) {
                      " --out " + (out_ / "b.txt").string() + " --params " +
                      (out_ / "broken.json").string());
   EXPECT_NE(run.status, 0);
-  EXPECT_NE(run.err.find((out_ / "broken.json").string() + ":1:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find((out_ / "broken.json").string() + ":1:"), std::string::npos)
+      << run.err;
 
   run = RunRgbdtrack("tune --dataset " + Dataset().string() + " --out " +
                      (out_ / "t").string() + " --params alpah");

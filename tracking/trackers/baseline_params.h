@@ -56,14 +56,17 @@ double GetBaselineParameter(const BaselineOptions& options, const std::string& n
 // Throws std::invalid_argument for an unknown name, a value outside the
 // parameter's range, not finite, or not whole for an integer (0/1 for a
 // bool). Does not call Check(): a cross-field constraint may need two sets.
-void SetBaselineParameter(BaselineOptions& options, const std::string& name, double value);
+void SetBaselineParameter(BaselineOptions& options,
+                          const std::string& name,
+                          double value);
 
 // Overrides by name, in the order given (a parameter file's order).
 using ParameterValues = std::vector<std::pair<std::string, double>>;
 
 // `base` with `values` set; throws std::invalid_argument as
 // SetBaselineParameter does, or when the result fails Check().
-BaselineOptions ApplyBaselineParameters(const BaselineOptions& base, const ParameterValues& values);
+BaselineOptions ApplyBaselineParameters(const BaselineOptions& base,
+                                        const ParameterValues& values);
 
 // Every registered parameter of `options`, in registry order.
 ParameterValues AllBaselineParameters(const BaselineOptions& options);

@@ -19,15 +19,18 @@ bool ConfigEvaluationOptions::Check() const {
          num_threads >= 0 && evaluation.Check();
 }
 
-ConfigEvaluator::ConfigEvaluator(ConfigEvaluationOptions options) : options_(std::move(options)) {
+ConfigEvaluator::ConfigEvaluator(ConfigEvaluationOptions options)
+    : options_(std::move(options)) {
   if (!options_.Check()) throw std::invalid_argument("ConfigEvaluator: invalid options");
   Dataset dataset = ReadDataset(options_.dataset_dir);
   sequences_ = std::move(dataset.sequences);
-  if (options_.max_sequences > 0 && options_.max_sequences < static_cast<int>(sequences_.size())) {
+  if (options_.max_sequences > 0 &&
+      options_.max_sequences < static_cast<int>(sequences_.size())) {
     sequences_.resize(options_.max_sequences);
   }
   // As EvalJob reads it: the sequence folder's ground-truth file.
-  for (const DatasetSequence& sequence : sequences_) truth_.push_back(ReadGroundTruth(sequence.dir));
+  for (const DatasetSequence& sequence : sequences_)
+    truth_.push_back(ReadGroundTruth(sequence.dir));
 }
 
 std::optional<ConfigEvaluation> ConfigEvaluator::Evaluate(
@@ -38,7 +41,8 @@ std::optional<ConfigEvaluation> ConfigEvaluator::Evaluate(
   for (const BaselineOptions& config : configs) {
     CreateTunedBaselineTracker(options_.variant, config);  // throws for bad options
   }
-  std::vector<std::vector<SuccessCounts>> counts(n, std::vector<SuccessCounts>(num_configs));
+  std::vector<std::vector<SuccessCounts>> counts(n,
+                                                 std::vector<SuccessCounts>(num_configs));
   const bool finished = ParallelFor(
       n,
       options_.num_threads,
@@ -66,7 +70,8 @@ std::optional<ConfigEvaluation> ConfigEvaluator::Evaluate(
         if (!item_progress(1.0 / length)) return false;
         for (int i = 1; i < length; ++i) {
           const std::shared_ptr<const RgbdFrame> frame = sequence->Frame(i);
-          for (int k = 0; k < num_configs; ++k) results[k].push_back(trackers[k]->Update(*frame));
+          for (int k = 0; k < num_configs; ++k)
+            results[k].push_back(trackers[k]->Update(*frame));
           if (!item_progress(static_cast<double>(i + 1) / length)) return false;
         }
         for (int k = 0; k < num_configs; ++k) {

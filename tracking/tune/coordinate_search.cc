@@ -38,7 +38,8 @@ std::vector<std::string> DefaultTuneParameters() {
           "flow.max_fb_error"};
 }
 
-std::vector<double> CandidateValues(const BaselineOptions& current, const std::string& parameter) {
+std::vector<double> CandidateValues(const BaselineOptions& current,
+                                    const std::string& parameter) {
   const BaselineParameter& p = FindBaselineParameter(parameter);
   const double v = p.get(current);
   std::vector<double> raw;
@@ -77,12 +78,14 @@ std::vector<double> CandidateValues(const BaselineOptions& current, const std::s
   return values;
 }
 
-std::optional<CoordinateSearchResult> CoordinateSearch(const BaselineOptions& start,
-                                                       const CoordinateSearchOptions& options,
-                                                       const TuneObjective& objective,
-                                                       const TuneProgressCallback& progress) {
+std::optional<CoordinateSearchResult> CoordinateSearch(
+    const BaselineOptions& start,
+    const CoordinateSearchOptions& options,
+    const TuneObjective& objective,
+    const TuneProgressCallback& progress) {
   if (!options.Check()) throw std::invalid_argument("CoordinateSearch: invalid options");
-  if (!start.Check()) throw std::invalid_argument("CoordinateSearch: the start fails Check()");
+  if (!start.Check())
+    throw std::invalid_argument("CoordinateSearch: the start fails Check()");
   if (!objective) throw std::invalid_argument("CoordinateSearch: no objective");
   const std::vector<std::string> parameters =
       options.parameters.empty() ? DefaultTuneParameters() : options.parameters;
@@ -104,16 +107,20 @@ std::optional<CoordinateSearchResult> CoordinateSearch(const BaselineOptions& st
       if (values.empty() && have_start) continue;
       values.push_back(current);
       std::sort(values.begin(), values.end());
-      const int current_index =
-          static_cast<int>(std::find(values.begin(), values.end(), current) - values.begin());
+      const int current_index = static_cast<int>(
+          std::find(values.begin(), values.end(), current) - values.begin());
       std::vector<BaselineOptions> configs;
       for (double value : values) {
         BaselineOptions config = result.best;
         p.set(config, value);
         configs.push_back(config);
       }
-      TuneProgress status{(((round - 1) * steps) + (step - 1)) / total, round, options.rounds,
-                          step,   steps, name};
+      TuneProgress status{(((round - 1) * steps) + (step - 1)) / total,
+                          round,
+                          options.rounds,
+                          step,
+                          steps,
+                          name};
       if (progress && !progress(status)) return std::nullopt;
       const std::optional<std::vector<ConfigScore>> scores =
           objective(configs, [&](double fraction) {
@@ -145,14 +152,22 @@ std::optional<CoordinateSearchResult> CoordinateSearch(const BaselineOptions& st
         }
       }
       const double gain = 100.0 * ((*scores)[best_index].success - reference.success);
-      const bool accept = best_index != current_index && std::isfinite(gain) && gain > 0.0 &&
-                          gain >= options.min_gain;
+      const bool accept = best_index != current_index && std::isfinite(gain) &&
+                          gain > 0.0 && gain >= options.min_gain;
       for (int i = 0; i < static_cast<int>(values.size()); ++i) {
-        result.log.push_back(
-            {round, name, values[i], (*scores)[i], i == current_index, accept && i == best_index});
+        result.log.push_back({round,
+                              name,
+                              values[i],
+                              (*scores)[i],
+                              i == current_index,
+                              accept && i == best_index});
       }
       if (accept) {
-        result.changes.push_back({round, name, current, values[best_index], reference.success,
+        result.changes.push_back({round,
+                                  name,
+                                  current,
+                                  values[best_index],
+                                  reference.success,
                                   (*scores)[best_index].success});
         result.best = configs[best_index];
         result.best_score = (*scores)[best_index];

@@ -61,7 +61,8 @@ std::vector<std::string> DefaultTuneParameters();
 //  - for a switch, the other state;
 // integers rounded, clamped to the range, deduplicated, without v, and
 // without values for which `current` with that value fails Check().
-std::vector<double> CandidateValues(const BaselineOptions& current, const std::string& parameter);
+std::vector<double> CandidateValues(const BaselineOptions& current,
+                                    const std::string& parameter);
 
 // One scored configuration of the log.
 struct TuneLogRow {
@@ -99,7 +100,7 @@ struct TuneProgress {
   double fraction = 0.0;
   int round = 0;  // 1-based
   int rounds = 0;
-  int step = 0;   // 1-based index of the parameter in the round
+  int step = 0;  // 1-based index of the parameter in the round
   int steps = 0;
   std::string parameter;
 };
@@ -110,9 +111,10 @@ using TuneProgressCallback = std::function<bool(const TuneProgress&)>;
 // Searches from `start`. Throws std::invalid_argument when the options fail
 // Check() or `start` fails BaselineOptions::Check(), and passes on what the
 // objective throws. None when cancelled.
-std::optional<CoordinateSearchResult> CoordinateSearch(const BaselineOptions& start,
-                                                       const CoordinateSearchOptions& options,
-                                                       const TuneObjective& objective,
-                                                       const TuneProgressCallback& progress = {});
+std::optional<CoordinateSearchResult> CoordinateSearch(
+    const BaselineOptions& start,
+    const CoordinateSearchOptions& options,
+    const TuneObjective& objective,
+    const TuneProgressCallback& progress = {});
 
 }  // namespace rgbd::tracking

@@ -31,16 +31,19 @@ bool TuneJobOptions::Check() const {
 TuneJob::TuneJob(TuneJobOptions options) : options_(std::move(options)) {}
 
 TuneObjective EvaluatorObjective(const ConfigEvaluator& evaluator) {
-  return [&evaluator](const std::vector<BaselineOptions>& configs,
-                      const ProgressCallback& progress) -> std::optional<std::vector<ConfigScore>> {
-    const std::optional<ConfigEvaluation> evaluation = evaluator.Evaluate(configs, progress);
-    if (!evaluation) return std::nullopt;
-    std::vector<ConfigScore> scores;
-    for (const SuccessCounts& counts : evaluation->pooled) {
-      scores.push_back({counts.Success(), counts.Auc()});
-    }
-    return scores;
-  };
+  return
+      [&evaluator](
+          const std::vector<BaselineOptions>& configs,
+          const ProgressCallback& progress) -> std::optional<std::vector<ConfigScore>> {
+        const std::optional<ConfigEvaluation> evaluation =
+            evaluator.Evaluate(configs, progress);
+        if (!evaluation) return std::nullopt;
+        std::vector<ConfigScore> scores;
+        for (const SuccessCounts& counts : evaluation->pooled) {
+          scores.push_back({counts.Success(), counts.Auc()});
+        }
+        return scores;
+      };
 }
 
 std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) const {
@@ -50,8 +53,8 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
   if (!options_.start_file.empty()) {
     const BaselineParameterFile file = ReadBaselineParameterFile(options_.start_file);
     if (file.tracker != variant) {
-      LogWarning(options_.start_file.string() + ": the values were chosen for " + file.tracker +
-                 "; starting " + variant + " from them");
+      LogWarning(options_.start_file.string() + ": the values were chosen for " +
+                 file.tracker + "; starting " + variant + " from them");
     }
     try {
       start = ApplyBaselineParameters(start, file.parameters);
@@ -69,7 +72,8 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
     // Before the hours of work: a folder that cannot be made fails now.
     std::error_code ec;
     std::filesystem::create_directories(options_.out_dir, ec);
-    if (ec) throw DataError(options_.out_dir.string(), "cannot create folder: " + ec.message());
+    if (ec)
+      throw DataError(options_.out_dir.string(), "cannot create folder: " + ec.message());
   }
 
   const auto begin = std::chrono::steady_clock::now();
@@ -93,9 +97,10 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
 std::string TuneLogTsv(const CoordinateSearchResult& result) {
   std::string text = "round\tparameter\tvalue\tsuccess\tauc\tcurrent\taccepted\n";
   for (const TuneLogRow& row : result.log) {
-    text += std::to_string(row.round) + '\t' + row.parameter + '\t' + FormatNumber(row.value) +
-            '\t' + Points(row.score.success, 2) + '\t' + Points(row.score.auc, 2) + '\t' +
-            (row.is_current ? "1" : "0") + '\t' + (row.accepted ? "1" : "0") + '\n';
+    text += std::to_string(row.round) + '\t' + row.parameter + '\t' +
+            FormatNumber(row.value) + '\t' + Points(row.score.success, 2) + '\t' +
+            Points(row.score.auc, 2) + '\t' + (row.is_current ? "1" : "0") + '\t' +
+            (row.accepted ? "1" : "0") + '\n';
   }
   return text;
 }
@@ -109,12 +114,13 @@ std::string FormatTuneSummary(const TuneReport& report) {
   const CoordinateSearchResult& search = report.search;
   std::ostringstream out;
   out << report.variant << " on " << report.num_sequences << " sequences: success "
-      << Points(search.start_score.success, 2) << " -> " << Points(search.best_score.success, 2)
-      << " (AUC " << Points(search.start_score.auc, 2) << " -> "
-      << Points(search.best_score.auc, 2) << "), " << search.passes << " passes, "
-      << search.rounds_run << " round(s), " << std::fixed << std::setprecision(1)
-      << report.seconds << " s\n";
-  if (search.changes.empty()) out << "no change beat the current values by the minimum gain\n";
+      << Points(search.start_score.success, 2) << " -> "
+      << Points(search.best_score.success, 2) << " (AUC "
+      << Points(search.start_score.auc, 2) << " -> " << Points(search.best_score.auc, 2)
+      << "), " << search.passes << " passes, " << search.rounds_run << " round(s), "
+      << std::fixed << std::setprecision(1) << report.seconds << " s\n";
+  if (search.changes.empty())
+    out << "no change beat the current values by the minimum gain\n";
   for (const TuneChange& change : search.changes) {
     out << "  round " << change.round << ": " << change.parameter << " "
         << FormatNumber(change.from) << " -> " << FormatNumber(change.to) << "  ("

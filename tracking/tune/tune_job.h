@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "tracking/tune/config_evaluation.h"
 #include "tracking/trackers/baseline_params.h"
+#include "tracking/tune/config_evaluation.h"
 #include "tracking/tune/coordinate_search.h"
 
 namespace rgbd::tracking {

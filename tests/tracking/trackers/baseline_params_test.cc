@@ -29,10 +29,17 @@ TEST(BaselineParamsTest, NamesAreUniqueAndDefaultsLieInRange) {
   const std::vector<std::string> names = BaselineParameterNames();
   EXPECT_GE(names.size(), 40u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
-  for (const char* expected :
-       {"alpha", "search_factor", "occlusion_enter", "lost_confidence", "detector.svm_c",
-        "detector.confidence_slope", "depth.agree_sigmas", "depth.min_agreement",
-        "depth.learning_rate", "flow.max_fb_error", "detector.hog.cell_size"}) {
+  for (const char* expected : {"alpha",
+                               "search_factor",
+                               "occlusion_enter",
+                               "lost_confidence",
+                               "detector.svm_c",
+                               "detector.confidence_slope",
+                               "depth.agree_sigmas",
+                               "depth.min_agreement",
+                               "depth.learning_rate",
+                               "flow.max_fb_error",
+                               "detector.hog.cell_size"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
   for (const char* variant : {"rgb", "rgbd", "rgbocc", "rgbdocc"}) {
@@ -57,7 +64,8 @@ TEST(BaselineParamsTest, EveryNameRoundTripsAndTouchesOnlyItsField) {
     // Every other parameter kept its default: no two entries share a field.
     for (const BaselineParameter& q : BaselineParameters()) {
       if (q.name == p.name) continue;
-      EXPECT_EQ(q.get(options), q.get(defaults)) << "setting " << p.name << " moved " << q.name;
+      EXPECT_EQ(q.get(options), q.get(defaults))
+          << "setting " << p.name << " moved " << q.name;
     }
   }
   // The kinds follow the fields' types.
@@ -85,7 +93,8 @@ TEST(BaselineParamsTest, UnknownNameAndBadValuesThrowClearly) {
     GetBaselineParameter(options, "depth.agree_sigma");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("depth.agree_sigmas"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("depth.agree_sigmas"), std::string::npos)
+        << e.what();
   }
   try {
     SetBaselineParameter(options, "lost_confidence", 1.5);
@@ -95,19 +104,22 @@ TEST(BaselineParamsTest, UnknownNameAndBadValuesThrowClearly) {
     EXPECT_NE(message.find("lost_confidence = 1.5"), std::string::npos) << message;
     EXPECT_NE(message.find("[0, 1]"), std::string::npos) << message;
   }
-  EXPECT_THROW(SetBaselineParameter(options, "update_interval", 2.5), std::invalid_argument);
+  EXPECT_THROW(SetBaselineParameter(options, "update_interval", 2.5),
+               std::invalid_argument);
   EXPECT_THROW(SetBaselineParameter(options, "adapt_box", 0.5), std::invalid_argument);
-  EXPECT_THROW(SetBaselineParameter(options, "alpha", std::nan("")), std::invalid_argument);
+  EXPECT_THROW(SetBaselineParameter(options, "alpha", std::nan("")),
+               std::invalid_argument);
   // Nothing was changed by the refused calls.
   EXPECT_EQ(options.lost_confidence, BaselineOptions().lost_confidence);
   EXPECT_EQ(options.update_interval, BaselineOptions().update_interval);
 
   // Each value in range, together against Check().
-  EXPECT_THROW(ApplyBaselineParameters(BaselineOptions(), {{"detector.min_template_cells", 16},
-                                                           {"detector.max_template_cells", 8}}),
+  EXPECT_THROW(ApplyBaselineParameters(BaselineOptions(),
+                                       {{"detector.min_template_cells", 16},
+                                        {"detector.max_template_cells", 8}}),
                std::invalid_argument);
-  const BaselineOptions applied =
-      ApplyBaselineParameters(BaselineOptions(), {{"alpha", 0.7}, {"flow.grid_points", 12}});
+  const BaselineOptions applied = ApplyBaselineParameters(
+      BaselineOptions(), {{"alpha", 0.7}, {"flow.grid_points", 12}});
   EXPECT_EQ(applied.alpha, 0.7);
   EXPECT_EQ(applied.flow.grid_points, 12);
 }
@@ -128,7 +140,8 @@ TEST(BaselineParamsTest, FileRoundTrip) {
   const BaselineParameterFile read = ReadBaselineParameterFile(dir / "params.json");
   EXPECT_EQ(read.tracker, "rgbd");
   EXPECT_EQ(read.parameters, written.parameters);
-  const BaselineOptions back = ApplyBaselineParameters(BaselineVariant("rgbd"), read.parameters);
+  const BaselineOptions back =
+      ApplyBaselineParameters(BaselineVariant("rgbd"), read.parameters);
   for (const BaselineParameter& p : BaselineParameters()) {
     EXPECT_EQ(p.get(back), p.get(options)) << p.name;
   }
@@ -136,7 +149,8 @@ TEST(BaselineParamsTest, FileRoundTrip) {
 
 TEST(BaselineParamsTest, MalformedFilesAreDataErrorsNamingTheFile) {
   test::TempDir dir;
-  const auto expect_error = [&](const std::string& contents, const std::string& needle,
+  const auto expect_error = [&](const std::string& contents,
+                                const std::string& needle,
                                 int line = -1) {
     const auto file = dir / "bad.json";
     test::WriteFile(file, contents);
@@ -152,7 +166,8 @@ TEST(BaselineParamsTest, MalformedFilesAreDataErrorsNamingTheFile) {
       }
     }
   };
-  expect_error("{\n  \"parameters\": {\n    \"alpha\": 0.5,,\n  }\n}\n", "not valid JSON", 3);
+  expect_error(
+      "{\n  \"parameters\": {\n    \"alpha\": 0.5,,\n  }\n}\n", "not valid JSON", 3);
   expect_error("", "not valid JSON");
   expect_error("[1, 2]", "expected {\"tracker\"");
   expect_error("{\"tracker\": \"rgbdocc\"}", "expected {\"tracker\"");

@@ -53,7 +53,9 @@ class ConfigEvaluationTest : public ::testing::Test {
 
 test::TempDir* ConfigEvaluationTest::dir_ = nullptr;
 
-void ExpectSameCounts(const SuccessCounts& a, const SuccessCounts& b, const std::string& what) {
+void ExpectSameCounts(const SuccessCounts& a,
+                      const SuccessCounts& b,
+                      const std::string& what) {
   EXPECT_EQ(a.frames, b.frames) << what;
   EXPECT_EQ(a.successes, b.successes) << what;
   EXPECT_EQ(a.curve, b.curve) << what;
@@ -73,9 +75,11 @@ TEST_F(ConfigEvaluationTest, OnePassEqualsOnePassPerConfigAndAnyThreads) {
   for (std::size_t k = 0; k < configs.size(); ++k) {
     const std::optional<ConfigEvaluation> alone = one.Evaluate({configs[k]});
     ASSERT_TRUE(alone);
-    ExpectSameCounts(together->pooled[k], alone->pooled[0], "config " + std::to_string(k));
+    ExpectSameCounts(
+        together->pooled[k], alone->pooled[0], "config " + std::to_string(k));
     for (std::size_t s = 0; s < 3; ++s) {
-      ExpectSameCounts(together->per_sequence[k][s], alone->per_sequence[0][s],
+      ExpectSameCounts(together->per_sequence[k][s],
+                       alone->per_sequence[0][s],
                        "config " + std::to_string(k) + " sequence " + std::to_string(s));
     }
     EXPECT_EQ(together->pooled[k].frames, 3 * testing::kTuneFrames);
@@ -87,7 +91,8 @@ TEST_F(ConfigEvaluationTest, OnePassEqualsOnePassPerConfigAndAnyThreads) {
 
 TEST_F(ConfigEvaluationTest, SameSuccessAsTrackThenEval) {
   const std::vector<BaselineOptions> configs = Configs();
-  const std::optional<ConfigEvaluation> together = ConfigEvaluator(Options(2)).Evaluate(configs);
+  const std::optional<ConfigEvaluation> together =
+      ConfigEvaluator(Options(2)).Evaluate(configs);
   ASSERT_TRUE(together);
   for (std::size_t k = 0; k < configs.size(); ++k) {
     test::TempDir results("rgbdtrack_config_eval_results");
@@ -127,9 +132,8 @@ TEST_F(ConfigEvaluationTest, FirstSequencesCancelAndBadInput) {
   EXPECT_EQ(evaluation->pooled[0].frames, 2 * testing::kTuneFrames);
 
   int calls = 0;
-  EXPECT_FALSE(first_two.Evaluate({BaselineVariant("rgbdocc")}, [&](double) {
-    return ++calls < 3;
-  }));
+  EXPECT_FALSE(first_two.Evaluate({BaselineVariant("rgbdocc")},
+                                  [&](double) { return ++calls < 3; }));
   EXPECT_EQ(calls, 3);
 
   BaselineOptions bad = BaselineVariant("rgbdocc");

@@ -20,20 +20,23 @@ struct FakeObjective {
   std::vector<std::vector<BaselineOptions>> batches;
 
   TuneObjective Get() {
-    return [this](const std::vector<BaselineOptions>& configs,
-                  const ProgressCallback& progress) -> std::optional<std::vector<ConfigScore>> {
-      batches.push_back(configs);
-      std::vector<ConfigScore> scores;
-      for (const BaselineOptions& config : configs) {
-        scores.push_back({success(config), success(config) / 2});
-      }
-      if (progress && !progress(1.0)) return std::nullopt;
-      return scores;
-    };
+    return
+        [this](
+            const std::vector<BaselineOptions>& configs,
+            const ProgressCallback& progress) -> std::optional<std::vector<ConfigScore>> {
+          batches.push_back(configs);
+          std::vector<ConfigScore> scores;
+          for (const BaselineOptions& config : configs) {
+            scores.push_back({success(config), success(config) / 2});
+          }
+          if (progress && !progress(1.0)) return std::nullopt;
+          return scores;
+        };
   }
 };
 
-CoordinateSearchOptions Search(std::vector<std::string> parameters, double min_gain = 0.3) {
+CoordinateSearchOptions Search(std::vector<std::string> parameters,
+                               double min_gain = 0.3) {
   CoordinateSearchOptions options;
   options.parameters = std::move(parameters);
   options.min_gain = min_gain;
@@ -43,7 +46,8 @@ CoordinateSearchOptions Search(std::vector<std::string> parameters, double min_g
 TEST(CoordinateSearchTest, CandidateValues) {
   const BaselineOptions defaults;
   // alpha (0.5, range [0, 4]): the factors only.
-  EXPECT_EQ(CandidateValues(defaults, "alpha"), (std::vector<double>{0.25, 0.35, 0.7, 1.0}));
+  EXPECT_EQ(CandidateValues(defaults, "alpha"),
+            (std::vector<double>{0.25, 0.35, 0.7, 1.0}));
   // A threshold in [0, 1]: factors and +- 0.1, 0.2, clamped at 0.
   EXPECT_EQ(CandidateValues(defaults, "lost_confidence"),
             (std::vector<double>{0.0, 0.05, 0.075, 0.105, 0.21, 0.25, 0.3, 0.35}));
@@ -117,8 +121,8 @@ TEST(CoordinateSearchTest, ClimbsSeveralParametersAndStopsWhenARoundChangesNothi
   CoordinateSearchOptions options = Search({"alpha", "lost_confidence"});
   options.rounds = 5;
   std::vector<double> fractions;
-  const std::optional<CoordinateSearchResult> result =
-      CoordinateSearch(BaselineOptions(), options, objective.Get(), [&](const TuneProgress& p) {
+  const std::optional<CoordinateSearchResult> result = CoordinateSearch(
+      BaselineOptions(), options, objective.Get(), [&](const TuneProgress& p) {
         fractions.push_back(p.fraction);
         EXPECT_EQ(p.rounds, 5);
         return true;
@@ -134,7 +138,8 @@ TEST(CoordinateSearchTest, ClimbsSeveralParametersAndStopsWhenARoundChangesNothi
   EXPECT_EQ(result->rounds_run, 2);
   EXPECT_EQ(result->passes, 4);
   EXPECT_NEAR(result->best_score.success - result->start_score.success,
-              objective.success(result->best) - objective.success(BaselineOptions()), 1e-12);
+              objective.success(result->best) - objective.success(BaselineOptions()),
+              1e-12);
   // The start is not changed; progress never decreases and ends at 1.
   EXPECT_EQ(result->start.alpha, 0.5);
   ASSERT_FALSE(fractions.empty());
@@ -158,8 +163,10 @@ TEST(CoordinateSearchTest, NaNNeverWinsAndTiesGoToTheSmallerValue) {
 TEST(CoordinateSearchTest, CancelAndBadInput) {
   FakeObjective objective;
   objective.success = [](const BaselineOptions& o) { return o.alpha; };
-  EXPECT_FALSE(CoordinateSearch(BaselineOptions(), Search({"alpha"}), objective.Get(),
-                                [](const TuneProgress&) { return false; }));
+  EXPECT_FALSE(CoordinateSearch(
+      BaselineOptions(), Search({"alpha"}), objective.Get(), [](const TuneProgress&) {
+        return false;
+      }));
   const TuneObjective cancelled = [](const std::vector<BaselineOptions>&,
                                      const ProgressCallback&) {
     return std::optional<std::vector<ConfigScore>>();
@@ -173,14 +180,16 @@ TEST(CoordinateSearchTest, CancelAndBadInput) {
                std::logic_error);
   EXPECT_THROW(CoordinateSearch(BaselineOptions(), Search({"alpah"}), objective.Get()),
                std::invalid_argument);
-  EXPECT_THROW(CoordinateSearch(BaselineOptions(), Search({"alpha", "alpha"}), objective.Get()),
-               std::invalid_argument);
+  EXPECT_THROW(
+      CoordinateSearch(BaselineOptions(), Search({"alpha", "alpha"}), objective.Get()),
+      std::invalid_argument);
   CoordinateSearchOptions no_rounds = Search({"alpha"});
   no_rounds.rounds = 0;
   EXPECT_THROW(CoordinateSearch(BaselineOptions(), no_rounds, objective.Get()),
                std::invalid_argument);
-  EXPECT_THROW(CoordinateSearch(BaselineOptions(), Search({"alpha"}, -1.0), objective.Get()),
-               std::invalid_argument);
+  EXPECT_THROW(
+      CoordinateSearch(BaselineOptions(), Search({"alpha"}, -1.0), objective.Get()),
+      std::invalid_argument);
   // The default list names registered parameters.
   EXPECT_TRUE(Search(DefaultTuneParameters()).Check());
   EXPECT_EQ(DefaultTuneParameters().size(), 12u);

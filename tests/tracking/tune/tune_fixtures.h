@@ -2,7 +2,8 @@
 
 // A tiny tune split for the tests of tracking/tune: three short 160 x 120
 // sequences of a person walking across the room (behind a tall occluder,
-// behind a low one, in the open; tests/tracking/synth's WalkBehind), with a manifest, written once per test binary.
+// behind a low one, in the open; tests/tracking/synth's WalkBehind), with a manifest,
+// written once per test binary.
 
 #include <filesystem>
 #include <vector>

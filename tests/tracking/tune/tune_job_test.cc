@@ -74,7 +74,8 @@ TEST_F(TuneJobTest, WritesParamsAndLogTheSameWithOneAndTwoThreads) {
     EXPECT_GT(one->search.best_score.success, one->search.start_score.success);
   }
   const std::string summary = FormatTuneSummary(*one);
-  EXPECT_NE(summary.find("rgbdocc on 3 sequences: success "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("rgbdocc on 3 sequences: success "), std::string::npos)
+      << summary;
 }
 
 TEST_F(TuneJobTest, StartFileAndBadInput) {
