@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -35,8 +36,8 @@ struct TuneOptions {
   bool list = false;
 };
 
-// Ctrl-C stops the search after the current frame (nothing is written)
-// instead of killing it mid-write.
+// Ctrl-C stops the search after the current frame, keeping the log of the
+// passes done, instead of killing it mid-write.
 std::atomic<bool> g_interrupted{false};
 
 extern "C" void OnInterrupt(int) { g_interrupted = true; }
@@ -113,7 +114,9 @@ int Run(const TuneOptions& options) {
   }
   std::signal(SIGINT, previous);
   if (!report) {
-    std::cerr << "rgbdtrack: tune: interrupted; nothing written\n";
+    std::cerr << "rgbdtrack: tune: interrupted; params.json not written ("
+              << (std::filesystem::path(options.out) / "tune_log.tsv").string()
+              << " holds the passes done)\n";
     return 130;
   }
   bar.Finish();

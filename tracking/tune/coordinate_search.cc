@@ -82,7 +82,8 @@ std::optional<CoordinateSearchResult> CoordinateSearch(
     const BaselineOptions& start,
     const CoordinateSearchOptions& options,
     const TuneObjective& objective,
-    const TuneProgressCallback& progress) {
+    const TuneProgressCallback& progress,
+    const TunePassCallback& after_pass) {
   if (!options.Check()) throw std::invalid_argument("CoordinateSearch: invalid options");
   if (!start.Check())
     throw std::invalid_argument("CoordinateSearch: the start fails Check()");
@@ -172,6 +173,10 @@ std::optional<CoordinateSearchResult> CoordinateSearch(
         result.best = configs[best_index];
         result.best_score = (*scores)[best_index];
         changed = true;
+      }
+      if (after_pass) {
+        result.rounds_run = round;
+        after_pass(result);
       }
     }
     result.rounds_run = round;

@@ -108,6 +108,10 @@ struct TuneProgress {
 // Returns false to cancel.
 using TuneProgressCallback = std::function<bool(const TuneProgress&)>;
 
+// Called after each pass of the objective with the search so far (rounds_run
+// counts the round under way), so that a long search can keep its log.
+using TunePassCallback = std::function<void(const CoordinateSearchResult& so_far)>;
+
 // Searches from `start`. Throws std::invalid_argument when the options fail
 // Check() or `start` fails BaselineOptions::Check(), and passes on what the
 // objective throws. None when cancelled.
@@ -115,6 +119,7 @@ std::optional<CoordinateSearchResult> CoordinateSearch(
     const BaselineOptions& start,
     const CoordinateSearchOptions& options,
     const TuneObjective& objective,
-    const TuneProgressCallback& progress = {});
+    const TuneProgressCallback& progress = {},
+    const TunePassCallback& after_pass = {});
 
 }  // namespace rgbd::tracking

@@ -77,8 +77,18 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
   }
 
   const auto begin = std::chrono::steady_clock::now();
-  std::optional<CoordinateSearchResult> search =
-      CoordinateSearch(start, options_.search, EvaluatorObjective(evaluator), progress);
+  std::optional<CoordinateSearchResult> search = CoordinateSearch(
+      start,
+      options_.search,
+      EvaluatorObjective(evaluator),
+      progress,
+      [this](const CoordinateSearchResult& so_far) {
+        // A search of hours keeps its log when it is
+        // stopped; params.json waits for the end.
+        if (!options_.out_dir.empty()) {
+          WriteFileAtomically(options_.out_dir / "tune_log.tsv", TuneLogTsv(so_far));
+        }
+      });
   if (!search) return std::nullopt;
   TuneReport report;
   report.variant = variant;

@@ -27,7 +27,8 @@ struct TuneJobOptions {
   // The first N sequences; 0: all.
   int max_sequences = 0;
   int num_threads = 2;
-  // OUT/params.json and OUT/tune_log.tsv; empty: nothing written.
+  // OUT/params.json at the end and OUT/tune_log.tsv after every pass of
+  // the search (a stopped search keeps its log); empty: nothing written.
   std::filesystem::path out_dir;
 
   bool Check() const;
@@ -45,7 +46,8 @@ class TuneJob {
   explicit TuneJob(TuneJobOptions options);
 
   // Throws std::invalid_argument for failed Check(), DataError for a bad
-  // dataset or start file. None when cancelled (nothing written).
+  // dataset or start file. None when cancelled (params.json not written,
+  // tune_log.tsv holds the passes done).
   std::optional<TuneReport> Run(const TuneProgressCallback& progress = {}) const;
 
  private:

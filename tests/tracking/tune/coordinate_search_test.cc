@@ -2,6 +2,7 @@
 // tries, when it moves, when it stops, cancelling and bad input.
 #include "tracking/tune/coordinate_search.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -121,13 +122,21 @@ TEST(CoordinateSearchTest, ClimbsSeveralParametersAndStopsWhenARoundChangesNothi
   CoordinateSearchOptions options = Search({"alpha", "lost_confidence"});
   options.rounds = 5;
   std::vector<double> fractions;
+  std::vector<std::size_t> logged;  // log rows at each after_pass
   const std::optional<CoordinateSearchResult> result = CoordinateSearch(
-      BaselineOptions(), options, objective.Get(), [&](const TuneProgress& p) {
+      BaselineOptions(),
+      options,
+      objective.Get(),
+      [&](const TuneProgress& p) {
         fractions.push_back(p.fraction);
         EXPECT_EQ(p.rounds, 5);
         return true;
-      });
+      },
+      [&](const CoordinateSearchResult& so_far) { logged.push_back(so_far.log.size()); });
   ASSERT_TRUE(result);
+  ASSERT_EQ(logged.size(), 4u);
+  EXPECT_EQ(logged.back(), result->log.size());
+  EXPECT_TRUE(std::is_sorted(logged.begin(), logged.end()));
   EXPECT_EQ(result->best.alpha, 1.0);
   EXPECT_EQ(result->best.lost_confidence, 0.35);
   ASSERT_EQ(result->changes.size(), 2u);

@@ -93,6 +93,14 @@ TEST_F(TuneJobTest, StartFileAndBadInput) {
   EXPECT_EQ(report->search.best.lost_confidence, 0.2);
   EXPECT_FALSE(TuneJob(options).Run([](const TuneProgress&) { return false; }));
 
+  // Stopped in its second pass: the first pass's log is kept, no params.json.
+  TuneJobOptions two_params = Options(out / "stopped", 1);
+  two_params.max_sequences = 1;
+  two_params.search.parameters = {"alpha", "update_interval"};
+  EXPECT_FALSE(TuneJob(two_params).Run([](const TuneProgress& p) { return p.step < 2; }));
+  EXPECT_EQ(ReadLines(out / "stopped" / "tune_log.tsv").size(), 1u + 5u);
+  EXPECT_FALSE(IsFile(out / "stopped" / "params.json"));
+
   test::WriteFile(out / "bad.json", "{\"parameters\": {\"alpha\": -1}}");
   options.start_file = out / "bad.json";
   EXPECT_THROW(TuneJob(options).Run(), DataError);
