@@ -81,15 +81,11 @@ std::string SizeSpike(const tracking::Box& box,
   return worst;
 }
 
-// Fraction of the box's pixels inside the image that have a depth.
-std::optional<double> ValidDepthFraction(const cv::Mat& depth, const tracking::Box& box) {
-  const int x0 = std::max(0, static_cast<int>(std::floor(box.x)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(box.y)));
-  const int x1 = std::min(depth.cols, static_cast<int>(std::ceil(box.Right())));
-  const int y1 = std::min(depth.rows, static_cast<int>(std::ceil(box.Bottom())));
-  if (x1 <= x0 || y1 <= y0) return std::nullopt;
-  const cv::Mat roi = depth(cv::Rect(x0, y0, x1 - x0, y1 - y0));
-  return static_cast<double>(cv::countNonZero(roi)) / roi.total();
+// Fraction of the box's pixels inside the image that have a depth (every
+// pixel read); none for a box outside the image.
+std::optional<double> DepthFractionInImage(const cv::Mat& depth, const tracking::Box& box) {
+  if (!tracking::ClipToImage(box, depth.cols, depth.rows)) return std::nullopt;
+  return tracking::ValidDepthFraction(depth, box, /*max_samples=*/0);
 }
 
 // The track itself cannot say "visible" without a box (AnnotationTrack::Set
@@ -217,7 +213,7 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
     const cv::Mat depth = input.depth(i);
     if (depth.empty()) continue;
     if (depth.type() != CV_16UC1) throw std::invalid_argument("RunReview: depth is not CV_16UC1");
-    valid[i] = ValidDepthFraction(depth, *track.At(i).box);
+    valid[i] = DepthFractionInImage(depth, *track.At(i).box);
     modes[i] = tracking::FitTargetDepth(depth, *track.At(i).box);
   }
 

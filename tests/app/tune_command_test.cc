@@ -75,10 +75,10 @@ TEST_F(TuneCommandTest, TuneWritesParamsThatTrackApplies) {
   const tracking::BaselineParameterFile params =
       tracking::ReadBaselineParameterFile(out / "params.json");
   EXPECT_EQ(params.tracker, "rgbdocc");
-  // alpha: 4 candidates and 0.5; lost_confidence: 8 and the current value.
+  // alpha: 5 candidates and 0.5; lost_confidence: 8 and the current value.
   const std::vector<std::string> log = tracking::ReadLines(out / "tune_log.tsv");
-  ASSERT_EQ(log.size(), 1u + 5u + 9u) << test::ReadFile(out / "tune_log.tsv");
-  EXPECT_EQ(log[1].rfind("1\talpha\t0.25\t", 0), 0u) << log[1];
+  ASSERT_EQ(log.size(), 1u + 6u + 9u) << test::ReadFile(out / "tune_log.tsv");
+  EXPECT_EQ(log[1].rfind("1\talpha\t0\t", 0), 0u) << log[1];
 
   const CommandRun tracked = RunRgbdtrack(
       "track --tracker rgbdocc --dataset " + Dataset().string() + " --out " +

@@ -60,6 +60,9 @@ std::vector<BaselineParameter> MakeRegistry() {
       // Fusion, search and model updates.
       RGBD_PARAM(alpha, 0.0, 4.0, "fusion weight of the flow tracker's vote"),
       RGBD_PARAM(search_factor, 1.0, 6.0, "detection search region, in box sizes"),
+      RGBD_PARAM(velocity_rate, 0.0, 1.0, "rate at which the measured speed follows the box"),
+      RGBD_PARAM(speed_search_margin, 0.0, 6.0, "search margin, in frames of the target's speed"),
+      RGBD_PARAM(min_valid_depth, 0.0, 1.0, "share of a box with depth for its depth to count"),
       RGBD_PARAM(
           min_flow_confidence, 0.0, 1.0, "c_t at which flow predicts the position"),
       RGBD_PARAM(update_min_confidence, 0.0, 1.0, "c_d at which the models are updated"),
@@ -100,7 +103,12 @@ std::vector<BaselineParameter> MakeRegistry() {
                  "search region while occluded, in target sizes"),
       RGBD_PARAM(
           recovery_search_growth, 0.0, 1.0, "growth of that region per occluded frame"),
-      RGBD_PARAM(max_recovery_search_factor, 1.0, 20.0, "largest region while occluded"),
+      RGBD_PARAM(max_recovery_search_factor, 1.0, 60.0, "largest region while occluded"),
+      RGBD_PARAM(report_visible_part, 0, 1, "while occluded, report what is visible of the target"),
+      RGBD_PARAM(visible_part_min_agreement,
+                 0.0,
+                 1.0,
+                 "share of the last box at the target's depth to report it"),
       // The reported box.
       RGBD_PARAM(tighten_output, 0, 1, "report the minimal box of agreeing depth"),
       RGBD_PARAM(adapt_box, 0, 1, "the models track the tightened box"),

@@ -9,6 +9,7 @@
 
 #include "tracking/core/text_io.h"
 
+
 namespace rgbd::tracking {
 namespace {
 
@@ -19,6 +20,14 @@ cv::Rect ToRect(const Box& box) {
                   y0,
                   static_cast<int>(std::ceil(box.Right())) - x0,
                   static_cast<int>(std::ceil(box.Bottom())) - y0);
+}
+
+Box Shifted(const Box& box, const cv::Point2d& by) {
+  return Box{box.x + by.x, box.y + by.y, box.w, box.h};
+}
+
+Box Grown(const Box& box, double margin) {
+  return Box{box.x - margin, box.y - margin, box.w + 2 * margin, box.h + 2 * margin};
 }
 
 cv::Mat Grey(const cv::Mat& color) {
@@ -36,7 +45,8 @@ bool BaselineOptions::Check() const {
     if (!(s > 0.0)) return false;
   }
   const auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
-  return alpha >= 0.0 && search_factor >= 1.0 && unit(min_flow_confidence) &&
+  return alpha >= 0.0 && search_factor >= 1.0 && unit(velocity_rate) && speed_search_margin >= 0.0 &&
+         unit(min_valid_depth) && unit(min_flow_confidence) &&
          unit(update_min_confidence) && unit(follow_depth_min_confidence) && depth_velocity_gain >= 0.0 &&
          depth_velocity_gain <= 1.0 && unit(depth_velocity_decay) && update_interval >= 1 && unit(occlusion_enter) &&
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
@@ -92,8 +102,12 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   const Box clipped = CheckedBox(frame, box, "Init");
   width_ = frame.color.cols;
   height_ = frame.color.rows;
+  // A target the sensor barely reads (black, shiny, out of range) is
+  // tracked on colour: its depth HOG would be noise and its depth model the
+  // background's.
+  const bool readable = HasDepth(frame) && DepthReadable(frame, ScaledAboutCenter(clipped, 0.5));
   SvmDetectorOptions detector_options = options_.detector;
-  detector_options.hog.use_depth = options_.use_depth_features && HasDepth(frame);
+  detector_options.hog.use_depth = options_.use_depth_features && readable;
   detector_ = SvmDetector(detector_options);
   detector_.Train(frame, clipped);
   box_ = clipped;
@@ -115,6 +129,8 @@ void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& tar
   state_.flow_confidence = 1.0;
   occluded_frames_ = 0;
   weak_frames_ = 0;
+  velocity_ = cv::Point2d();
+  sparse_depth_ = HasDepth(frame) && !DepthReadable(frame, ScaledAboutCenter(box_, 0.5));
   previous_gray_ = Grey(frame.color);
   extent_sigma_mm_ = target.IsValid() ? target.sigma_mm : 0.0;
   // A target mostly hidden in the box it starts from (a person behind a
@@ -211,11 +227,16 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
   const FlowResult flow = TrackBoxByFlow(previous_gray_, gray, box_, options_.flow);
   state_.flow_confidence = flow.confidence;
   const bool flow_ok = flow.box && flow.confidence >= options_.min_flow_confidence;
-  const Box predicted = flow_ok ? *flow.box : box_;
+  // Without the flow the target keeps its speed.
+  const Box predicted = flow_ok ? *flow.box : Shifted(box_, velocity_);
+  const double speed = std::hypot(velocity_.x, velocity_.y);
 
   // Detections near the prediction, then the flow's own box, fused.
   const cv::Rect image(0, 0, width_, height_);
-  const cv::Rect region = ToRect(ScaledAboutCenter(predicted, options_.search_factor)) & image;
+  const cv::Rect region =
+      ToRect(Grown(ScaledAboutCenter(predicted, options_.search_factor),
+                   options_.speed_search_margin * speed)) &
+      image;
   std::vector<Candidate> candidates;
   for (const Detection& d : detector_.Detect(frame, region, options_.scales)) {
     const double r = flow_ok ? Iou(*flow.box, d.box) : 0.0;
@@ -234,7 +255,9 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     const double factor = std::min(options_.max_recovery_search_factor,
                                    options_.recovery_search_factor +
                                        options_.recovery_search_growth * weak_frames_);
-    const cv::Rect wide = ToRect(ScaledAboutCenter(box_, factor)) & image;
+    const cv::Rect wide =
+        ToRect(Grown(ScaledAboutCenter(predicted, factor), options_.speed_search_margin * speed)) &
+        image;
     for (const Detection& d : detector_.Detect(frame, wide, options_.scales)) {
       candidates.push_back({d.box, d.confidence, d.confidence});
     }
@@ -242,6 +265,9 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     weak_frames_ = 0;
   }
   // The depth model drops the candidates far from the target's depth.
+  // Where the sensor barely reads the target, missing depth is no
+  // evidence of an occluder: no occlusion state.
+  const bool occlusion = options_.handle_occlusion && depth_model && !sparse_depth_;
   if (depth_model) {
     candidates.erase(std::remove_if(candidates.begin(),
                                     candidates.end(),
@@ -257,7 +283,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
   state_.num_candidates = static_cast<int>(candidates.size());
   if (candidates.empty()) {
     state_.detector_confidence = 0.0;
-    if (options_.handle_occlusion && depth_model) {
+    if (occlusion) {
       EnterOcclusion(frame, predicted);
       return TrackResult{std::nullopt, 0.0};
     }
@@ -287,8 +313,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
   state_.occlusion_likelihood =
       depth_model ? OcclusionLikelihood(frame.depth, chosen, followed) : 0.0;
 
-  if (options_.handle_occlusion && depth_model &&
-      best.detector < options_.occlusion_max_confidence) {
+  if (occlusion && best.detector < options_.occlusion_max_confidence) {
     // An unsure detector may have jumped off a target that is being
     // covered: the occluder shows at the target's last box.
     const double at_last = OcclusionLikelihood(frame.depth, box_, state_.target);
@@ -298,6 +323,9 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
       return TrackResult{std::nullopt, 0.0};
     }
   }
+  const double r = options_.velocity_rate;
+  velocity_ = (1 - r) * velocity_ +
+              r * cv::Point2d(chosen.CenterX() - box_.CenterX(), chosen.CenterY() - box_.CenterY());
   box_ = chosen;
   const Box reported = Reported(frame, box_);
   if (options_.adapt_box) {
@@ -362,10 +390,16 @@ void BaselineTracker::UpdateModels(const RgbdFrame& frame, const DepthGaussian& 
   if (inside && inside->w >= 4 && inside->h >= 4) detector_.Update(frame, *inside);
 }
 
+bool BaselineTracker::DepthReadable(const RgbdFrame& frame, const Box& box) const {
+  return ValidDepthFraction(frame.depth, box, options_.depth.max_samples) >=
+         options_.min_valid_depth;
+}
+
 void BaselineTracker::EnterOcclusion(const RgbdFrame& frame, const Box& box) {
   state_.occluded = true;
   occluded_frames_ = 0;
   depth_velocity_mm_ = 0.0;
+  velocity_ = cv::Point2d();
   const Box grown = ScaledAboutCenter(box, 1.5);
   state_.occluder = FitOccluderDepth(frame.depth, grown, state_.target, options_.depth);
   // The occluder's whole extent near the target: the target reappears at
@@ -491,6 +525,9 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   }
   if (!recovered) {
     state_.detector_confidence = 0.0;
+    if (options_.report_visible_part && depth && state_.target.IsValid()) {
+      if (const MaybeBox part = VisiblePart(frame)) return Output(*part, options_.lost_confidence);
+    }
     return TrackResult{std::nullopt, 0.0};
   }
   state_.occluded = false;
@@ -504,6 +541,26 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
     state_.occlusion_likelihood = OcclusionLikelihood(frame.depth, box_, state_.target);
   }
   return Output(Reported(frame, box_), recovered->detector);
+}
+
+MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {
+  DepthModelOptions depth_options = options_.depth;
+  depth_options.min_agreement = options_.visible_part_min_agreement;
+  DepthGaussian extent = state_.target;
+  extent.sigma_mm = std::max(extent.sigma_mm, extent_sigma_mm_);
+  // An occluder close behind the target's depth would read as the target.
+  if (state_.occluder.IsValid() &&
+      std::abs(state_.occluder.mean_mm - extent.mean_mm) <
+          options_.depth.agree_sigmas * extent.sigma_mm) {
+    return std::nullopt;
+  }
+  const MaybeBox part = TightenToDepth(frame.depth, box_, extent, depth_options,
+                                       options_.tighten_context, options_.tighten_min_fill);
+  if (!part) return std::nullopt;
+  if (state_.occluder_box && IntersectionArea(*part, *state_.occluder_box) > 0.9 * part->Area()) {
+    return std::nullopt;  // all of it under the occluder: its edge, not the target
+  }
+  return part;
 }
 
 void BaselineTracker::SetReference() {

@@ -44,6 +44,21 @@ struct BaselineOptions {
   // position the flow predicts, at these scales of the last box.
   double search_factor = 2.0;
   std::vector<double> scales = {0.95, 1.0, 1.05};
+  // The target's speed (px per frame; its box centre's displacement,
+  // averaged at velocity_rate) moves the prediction when the flow fails,
+  // and widens the search region by speed_search_margin times the speed on
+  // each side: a target 20 px a frame fast leaves a region of twice its
+  // size in one frame.
+  double velocity_rate = 0.5;
+  double speed_search_margin = 0.0;
+  // A box with depth on fewer than min_valid_depth of its pixels (a black
+  // or shiny target, beyond the sensor's range) is not judged by its depth:
+  // missing depth is no evidence of an occluder nor of another object. For
+  // a target with so little depth at Init or Correct (the central half of
+  // its box) the detector has no depth HOG (noise there) and there is no
+  // occlusion state; what depth there is still gates the candidates,
+  // re-centres, scales and tightens the box.
+  double min_valid_depth = 0.3;
   // The flow's box predicts the position when c_t is at least this.
   double min_flow_confidence = 0.2;
   // Models are updated at a box whose detector confidence c_d is at least
@@ -82,6 +97,14 @@ struct BaselineOptions {
   // While occluded the search region starts at this many times the target's
   // size around the occluder and the last box and grows by
   // recovery_search_growth a frame.
+  // While occluded and not recovered, the box around what is still
+  // visible of the target (pixels at its depth near its last box, as
+  // TightenToDepth finds them, not under the occluder's model) is reported
+  // when it holds at least visible_part_min_agreement of that box's pixels:
+  // the ground truth boxes the visible part of a half-hidden target, and
+  // no box there is a miss. The models do not learn from it.
+  bool report_visible_part = true;
+  double visible_part_min_agreement = 0.1;
   double recovery_search_factor = 3.0;
   double recovery_search_growth = 0.1;
   double max_recovery_search_factor = 8.0;
@@ -170,6 +193,8 @@ class BaselineTracker : public Tracker {
   TrackResult Track(const RgbdFrame& frame, const cv::Mat& gray);
   TrackResult SearchWhileOccluded(const RgbdFrame& frame, const cv::Mat& gray);
   void EnterOcclusion(const RgbdFrame& frame, const Box& box);
+  // Whether the depth of `box` says something (see min_valid_depth).
+  bool DepthReadable(const RgbdFrame& frame, const Box& box) const;
   // Init() and Correct(): tracking starts from box_ and `target` (the
   // target's area, the scale reference, the per-frame state), not occluded.
   void StartFrom(const RgbdFrame& frame, const DepthGaussian& target);
@@ -183,6 +208,9 @@ class BaselineTracker : public Tracker {
   std::vector<Candidate> SegmentationCandidates(const RgbdFrame& frame,
                                                 const cv::Rect& region) const;
   TrackResult Output(const Box& box, double confidence) const;
+  // While occluded: the box around what is visible of the target near
+  // box_ (see report_visible_part), none when too little is.
+  MaybeBox VisiblePart(const RgbdFrame& frame) const;
   // Takes box_ and the target's depth as the reference of scale_from_depth.
   void SetReference();
   // The box to report for the tracked `box` (see tighten_output).
@@ -201,6 +229,10 @@ class BaselineTracker : public Tracker {
   double min_agreement_ = 0.0;  // set by StartFrom; see BaselineOptions::min_agreement_share
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
+  cv::Point2d velocity_;     // of box_'s centre, px per frame
+  // The sensor barely reads the target (see min_valid_depth): no depth
+  // HOG, no occlusion state.
+  bool sparse_depth_ = false;
   int updates_ = 0;
   cv::Mat previous_gray_;
   int width_ = 0;

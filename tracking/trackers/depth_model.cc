@@ -449,6 +449,16 @@ double OcclusionLikelihood(const cv::Mat& depth,
   return pixels > 0 ? static_cast<double>(front) / pixels : 0.0;
 }
 
+double ValidDepthFraction(const cv::Mat& depth, const Box& box, int max_samples) {
+  const BoxGrid grid(depth, box, max_samples);
+  int pixels = 0, valid = 0;
+  grid.ForEach(depth, [&](int, int, uint16_t d) {
+    ++pixels;
+    if (d > 0) ++valid;
+  });
+  return pixels > 0 ? static_cast<double>(valid) / pixels : 0.0;
+}
+
 double DepthAgreement(const cv::Mat& depth,
                       const Box& box,
                       const DepthGaussian& target,

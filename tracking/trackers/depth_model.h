@@ -129,6 +129,11 @@ double OcclusionLikelihood(const cv::Mat& depth,
                            const DepthGaussian& target,
                            int max_samples = 6000);
 
+// The fraction of the box's pixels (inside the image) with a depth: low on
+// black or shiny surfaces, beyond the sensor's range and in depth shadows,
+// where the depth of a box says little about what is in it.
+double ValidDepthFraction(const cv::Mat& depth, const Box& box, int max_samples = 6000);
+
 // The fraction of the box's pixels within `sigmas` deviations of the mean.
 double DepthAgreement(const cv::Mat& depth,
                       const Box& box,

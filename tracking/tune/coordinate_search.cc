@@ -47,6 +47,13 @@ std::vector<double> CandidateValues(const BaselineOptions& current,
     raw.push_back(v != 0.0 ? 0.0 : 1.0);
   } else {
     for (double factor : {0.5, 0.7, 1.4, 2.0}) raw.push_back(v * factor);
+    // Multiples of zero are zero: a switched-off term (a margin of 0) is
+    // tried at small shares of its range; and zero, the term switched off,
+    // is tried for every value that may be it.
+    if (v == 0.0 && p.lo == 0.0) {
+      for (double share : {0.05, 0.1, 0.25}) raw.push_back(p.lo + share * (p.hi - p.lo));
+    }
+    if (p.lo == 0.0) raw.push_back(0.0);
     double step = 0.0;
     if (p.lo >= 0.0 && p.hi <= 1.0) {
       step = 0.1;

@@ -230,6 +230,40 @@ TEST(BaselineTrackerTest, FollowsAPersonMostlyBehindACabinetAfterACorrection) {
   EXPECT_GE(followed, 5) << "of the 6 frames after the correction";
 }
 
+// A black target the Kinect barely reads (most of its pixels without
+// depth, as on the real carton's dark neighbours): missing depth is no
+// occluder. It is never declared occluded and keeps a box (with
+// min_valid_depth 0 RGBDOcc had none on 22 of the 59 frames).
+TEST(BaselineTrackerTest, TargetWithoutDepthFallsBackOnColour) {
+  SynthSpec spec = SuiteSpec("synth_rigid_illumination").WithImageSize(320, 240);
+  spec.dark_target = true;
+  spec.target_depth_dropout = 0.9;
+  spec.illumination_change = 0.0;
+  const Clip clip = Render(spec, 60);
+  ASSERT_TRUE(clip.truth[0].has_value());
+  const Box start = *clip.truth[0];
+  ASSERT_LT(ValidDepthFraction(clip.frames[0].depth, ScaledAboutCenter(start, 0.5)),
+            BaselineOptions{}.min_valid_depth);
+  for (const char* variant : {"rgbdocc", "rgbocc"}) {
+    BaselineTracker tracker(BaselineVariant(variant), variant);
+    tracker.Init(clip.frames[0], start);
+    int boxes = 0, success = 0, visible = 0, occluded = 0;
+    for (size_t i = 1; i < clip.frames.size(); ++i) {
+      const TrackResult r = tracker.Update(clip.frames[i]);
+      occluded += tracker.State().occluded;
+      if (!clip.truth[i]) continue;
+      ++visible;
+      boxes += r.box.has_value();
+      success += r.box && Iou(*r.box, *clip.truth[i]) >= 0.5;
+    }
+    EXPECT_EQ(occluded, 0) << variant;
+    EXPECT_GE(boxes, visible * 95 / 100) << variant;
+    EXPECT_GE(success, visible * 8 / 10) << variant;
+    std::printf("%s on a target without depth: box on %d, success on %d of %d visible frames\n",
+                variant, boxes, success, visible);
+  }
+}
+
 // Replay: each variant started from shifted boxes on an unoccluded clip
 // stays on the target.
 TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {

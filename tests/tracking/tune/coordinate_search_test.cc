@@ -46,9 +46,13 @@ CoordinateSearchOptions Search(std::vector<std::string> parameters,
 
 TEST(CoordinateSearchTest, CandidateValues) {
   const BaselineOptions defaults;
-  // alpha (0.5, range [0, 4]): the factors only.
+  // alpha (0.5, range [0, 4]): the factors, and 0 (the term off).
   EXPECT_EQ(CandidateValues(defaults, "alpha"),
-            (std::vector<double>{0.25, 0.35, 0.7, 1.0}));
+            (std::vector<double>{0.0, 0.25, 0.35, 0.7, 1.0}));
+  // A term switched off (speed_search_margin 0 in [0, 6]): shares of the
+  // range, as multiples of 0 are 0.
+  EXPECT_EQ(CandidateValues(defaults, "speed_search_margin"),
+            (std::vector<double>{0.3, 0.6, 1.5}));
   // A threshold in [0, 1]: factors and +- 0.1, 0.2, clamped at 0.
   EXPECT_EQ(CandidateValues(defaults, "lost_confidence"),
             (std::vector<double>{0.0, 0.05, 0.075, 0.105, 0.21, 0.25, 0.3, 0.35}));
@@ -82,8 +86,8 @@ TEST(CoordinateSearchTest, MovesOnlyAboveTheMinimumGain) {
     EXPECT_DOUBLE_EQ(result->start_score.success, 0.5);
     // Every batch holds the current value and its candidates, ascending.
     ASSERT_FALSE(objective.batches.empty());
-    ASSERT_EQ(objective.batches[0].size(), 5u);
-    EXPECT_EQ(objective.batches[0][2].alpha, 0.5);
+    ASSERT_EQ(objective.batches[0].size(), 6u);  // 0, 0.25, 0.35, 0.5, 0.7, 1
+    EXPECT_EQ(objective.batches[0][3].alpha, 0.5);
     if (bonus < 0.003) {
       EXPECT_TRUE(result->changes.empty());
       EXPECT_EQ(result->best.alpha, 0.5);
@@ -100,14 +104,14 @@ TEST(CoordinateSearchTest, MovesOnlyAboveTheMinimumGain) {
       // Round 2 starts from 0.7 and finds nothing better.
       EXPECT_EQ(result->rounds_run, 2);
       EXPECT_EQ(result->passes, 2);
-      EXPECT_EQ(objective.batches[1][2].alpha, 0.7);
+      EXPECT_EQ(objective.batches[1][3].alpha, 0.7);
       int accepted = 0;
       for (const TuneLogRow& row : result->log) accepted += row.accepted;
       EXPECT_EQ(accepted, 1);
     }
-    ASSERT_EQ(result->log.size(), 5u * result->passes);
-    EXPECT_TRUE(result->log[2].is_current);
-    EXPECT_EQ(result->log[2].value, 0.5);
+    ASSERT_EQ(result->log.size(), 6u * result->passes);
+    EXPECT_TRUE(result->log[3].is_current);
+    EXPECT_EQ(result->log[3].value, 0.5);
   }
 }
 
