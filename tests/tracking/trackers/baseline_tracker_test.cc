@@ -1,5 +1,6 @@
 #include "tracking/trackers/baseline_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/tracking/trackers/square_scene.h"
 #include "tracking/eval/evaluation.h"
 #include "tracking/synth/synth_scene.h"
 #include "tracking/synth/synth_suite.h"
@@ -261,6 +263,57 @@ TEST(BaselineTrackerTest, TargetWithoutDepthFallsBackOnColour) {
     EXPECT_GE(success, visible * 8 / 10) << variant;
     std::printf("%s on a target without depth: box on %d, success on %d of %d visible frames\n",
                 variant, boxes, success, visible);
+  }
+}
+
+// A bar slides in front of the left 60 % of a square and stays: the
+// occlusion state is entered, and the box reported is the square's visible
+// strip (the ground truth's convention), not none. Without
+// report_visible_part nothing is reported while the strip is in view.
+TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
+  const test::SquareScene scene;
+  const Box square{136, 96, test::SquareScene::kSide, test::SquareScene::kSide};
+  const double hidden_w = 0.6 * square.w;
+  const auto render = [&](int i, MaybeBox* truth) {
+    RgbdFrame frame = scene.Render(square, i);
+    frame.depth.setTo(cv::Scalar(4000));
+    frame.depth(cv::Rect(136, 96, 48, 48)).setTo(cv::Scalar(2000));
+    // The bar's right edge moves from left of the square to 60 % across it
+    // over frames 5 to 15.
+    const double progress = std::clamp((i - 5) / 10.0, 0.0, 1.0);
+    const int right = static_cast<int>(std::lround(square.x - 10 + progress * (hidden_w + 10)));
+    const cv::Rect bar = cv::Rect(right - 40, 60, 40, 120) & cv::Rect(0, 0, 320, 240);
+    if (!bar.empty()) {
+      frame.color(bar).setTo(cv::Scalar(90, 90, 90));
+      frame.depth(bar).setTo(cv::Scalar(1000));
+    }
+    const double left = std::max<double>(square.x, right);
+    *truth = Box{left, square.y, square.Right() - left, square.h};
+    return frame;
+  };
+  for (const bool report : {true, false}) {
+    BaselineOptions options = BaselineVariant("rgbdocc");
+    options.report_visible_part = report;
+    BaselineTracker tracker(options);
+    MaybeBox truth;
+    tracker.Init(render(0, &truth), square);
+    int occluded = 0, good = 0, boxes = 0, frames = 0;
+    for (int i = 1; i < 40; ++i) {
+      const TrackResult r = tracker.Update(render(i, &truth));
+      if (i < 16) continue;  // the bar still moving in
+      ++frames;
+      occluded += tracker.State().occluded;
+      boxes += r.box.has_value();
+      good += r.box && Iou(*r.box, *truth) >= 0.5;
+    }
+    std::printf("report_visible_part %d: occluded %d, box %d, overlap >= 0.5 %d of %d frames\n",
+                report, occluded, boxes, good, frames);
+    EXPECT_GE(occluded, frames * 8 / 10) << report;
+    if (report) {
+      EXPECT_GE(good, frames * 8 / 10);
+    } else {
+      EXPECT_LE(boxes, frames / 10);
+    }
   }
 }
 
