@@ -5,3 +5,4 @@ target_link_libraries(sequence_io_bench PRIVATE rgbd_tracking benchmark::benchma
 
 add_executable(tracker_bench tracker_bench.cc)
 target_link_libraries(tracker_bench PRIVATE rgbd_tracking benchmark::benchmark)
+target_compile_definitions(tracker_bench PRIVATE RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

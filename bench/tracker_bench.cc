@@ -1,15 +1,21 @@
 // Frames per second of every registered tracker on the same 640x480
 // synthetic clip (the demo scene, rendered in memory, so that no disk time
-// is counted), timing Update() only, as `rgbdtrack track` does. Compare the
-// rows as ratios (the machines are noisy); the items_per_second column is
-// the fps on one thread.
+// is counted), timing Update() only, as `rgbdtrack track` does; and on the
+// real Kinect frames of ../shared/data/real (read into memory first) when
+// that folder is there (RGBD_REAL_SEQUENCE names another sequence folder).
+// Compare the rows as ratios (the machines are noisy); the
+// items_per_second column is the fps on one thread.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "tracking/io/sequence.h"
 #include "tracking/synth/synth_suite.h"
+#include "tracking/trackers/track_job.h"
 #include "tracking/trackers/tracker.h"
 
 namespace rgbd::tracking {
@@ -38,8 +44,26 @@ const Clip& BenchClip() {
   return clip;
 }
 
-void BM_TrackerUpdate(benchmark::State& state, const std::string& name) {
-  const Clip& clip = BenchClip();
+// The real sequence's folder, empty when it is not there.
+std::filesystem::path RealSequenceDir() {
+  if (const char* dir = std::getenv("RGBD_REAL_SEQUENCE")) return dir;
+  const std::filesystem::path shared =
+      std::filesystem::path(RGBD_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "tum_fr1_rpy_carton";
+  return std::filesystem::is_directory(shared) ? shared : std::filesystem::path();
+}
+
+const Clip& RealClip() {
+  static const Clip clip = [] {
+    const std::unique_ptr<Sequence> sequence = Sequence::Open(RealSequenceDir());
+    Clip out;
+    out.init = InitBox(sequence->Info());
+    for (int i = 0; i < sequence->Length(); ++i) out.frames.push_back(*sequence->Frame(i));
+    return out;
+  }();
+  return clip;
+}
+
+void RunUpdates(benchmark::State& state, const std::string& name, const Clip& clip) {
   std::unique_ptr<Tracker> tracker = CreateTracker(name);
   tracker->Init(clip.frames[0], clip.init);
   size_t i = 1;
@@ -56,6 +80,14 @@ void BM_TrackerUpdate(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations());
 }
 
+void BM_TrackerUpdate(benchmark::State& state, const std::string& name) {
+  RunUpdates(state, name, BenchClip());
+}
+
+void BM_TrackerUpdateReal(benchmark::State& state, const std::string& name) {
+  RunUpdates(state, name, RealClip());
+}
+
 // One row per name of the registry, so that new trackers appear by
 // themselves.
 const bool kRegistered = [] {
@@ -65,6 +97,13 @@ const bool kRegistered = [] {
     benchmark::RegisterBenchmark(("BM_TrackerUpdate/" + name).c_str(), BM_TrackerUpdate, name)
         ->Unit(benchmark::kMillisecond)
         ->MinTime(1.0);
+  }
+  if (!RealSequenceDir().empty()) {
+    for (const std::string& name : TrackerNames()) {
+      benchmark::RegisterBenchmark(("BM_TrackerUpdateReal/" + name).c_str(), BM_TrackerUpdateReal, name)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(1.0);
+    }
   }
   return true;
 }();
