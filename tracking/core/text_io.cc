@@ -1,5 +1,6 @@
 #include "tracking/core/text_io.h"
 
+#include <algorithm>
 #include <cctype>
 #include <atomic>
 #include <cerrno>
@@ -63,9 +64,67 @@ bool IsFolder(const std::filesystem::path& path) {
   return std::filesystem::is_directory(path, ec);
 }
 
+namespace {
+
+// The path's components without the empty one a trailing '/' gives.
+std::vector<std::filesystem::path> Components(const std::filesystem::path& path) {
+  std::vector<std::filesystem::path> parts;
+  for (const std::filesystem::path& part : path) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  return parts;
+}
+
+}  // namespace
+
+bool IsInsideFolder(const std::filesystem::path& path,
+                    const std::filesystem::path& folder) {
+  std::error_code ec;
+  const std::filesystem::path real_path = std::filesystem::weakly_canonical(path, ec);
+  if (ec) return false;
+  const std::filesystem::path real_folder = std::filesystem::weakly_canonical(folder, ec);
+  if (ec) return false;
+  const auto inner = Components(real_path);
+  const auto outer = Components(real_folder);
+  return inner.size() >= outer.size() &&
+         std::equal(outer.begin(), outer.end(), inner.begin());
+}
+
+std::filesystem::path ResolveInFolder(const std::filesystem::path& dir,
+                                      const std::string& name,
+                                      const std::filesystem::path& list,
+                                      int line) {
+  const std::filesystem::path relative(name);
+  if (relative.is_absolute() || relative.has_root_name() ||
+      name.find('\0') != std::string::npos) {
+    throw DataError(list.string(),
+                    line,
+                    "\"" + Excerpt(name) +
+                        "\" is not a path inside the sequence folder (absolute paths "
+                        "are refused)");
+  }
+  const std::filesystem::path file = dir / relative;
+  if (!IsInsideFolder(file, dir)) {
+    throw DataError(list.string(),
+                    line,
+                    "\"" + Excerpt(name) + "\" lands outside the sequence folder " +
+                        dir.string() + " (through \"..\" or a symlink); refused");
+  }
+  return file;
+}
+
+bool IsPlainName(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." &&
+         name.find_first_of(std::string("/\\\0", 3)) == std::string::npos;
+}
+
 std::vector<std::string> ReadLines(const std::filesystem::path& file) {
   // An ifstream opens a folder and reads it as empty.
   if (IsFolder(file)) throw DataError(file.string(), "is a folder, not a file");
+  // A FIFO would block the open, a device (/dev/zero) be read forever.
+  if (std::error_code ec; std::filesystem::exists(file, ec) && !IsFile(file)) {
+    throw DataError(file.string(), "is not a regular file");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     std::error_code ec;
@@ -120,6 +179,14 @@ std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file) {
 std::string ToLower(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return text;
+}
+
+std::string Excerpt(const std::string& text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  std::size_t end = max_chars;
+  // Back up to the first byte of a UTF-8 character (continuations are 10xxxxxx).
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end) + "...";
 }
 
 std::string Trim(const std::string& text) {

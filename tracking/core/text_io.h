@@ -72,6 +72,11 @@ std::string JoinNumbers(std::initializer_list<double> values);
 void RequireFiniteBox(const Box& box, const char* writer);
 
 std::string Trim(const std::string& text);
+
+// `text` for a message: whole when at most `max_chars` long, otherwise its
+// first `max_chars` bytes (not cutting a UTF-8 character) and "...", so that
+// a 20 MB line from a hostile file is not echoed whole.
+std::string Excerpt(const std::string& text, std::size_t max_chars = 80);
 // ASCII lower case (names, extensions, keys).
 std::string ToLower(std::string text);
 
@@ -79,6 +84,27 @@ std::string ToLower(std::string text);
 // readers only use these to choose what to read.
 bool IsFile(const std::filesystem::path& path);
 bool IsFolder(const std::filesystem::path& path);
+
+// Whether `path`, with every symlink resolved, lies inside `folder` (also
+// resolved); a path that does not exist yet is resolved as far as it exists.
+// False on any error.
+bool IsInsideFolder(const std::filesystem::path& path,
+                    const std::filesystem::path& folder);
+
+// dir / name for a file name read from a sequence's own files (a TUM list, a
+// VOT channel pattern). Sequences come from the internet, so a name must not
+// make a reader open anything outside the sequence: throws DataError(list,
+// line) when `name` is absolute or lands outside `dir` once ".." and symlinks
+// are resolved.
+std::filesystem::path ResolveInFolder(const std::filesystem::path& dir,
+                                      const std::string& name,
+                                      const std::filesystem::path& list,
+                                      int line);
+
+// Whether `name` can be used as one component of a path that is written or
+// read (a sequence name from a manifest): not empty, not "." or "..", no '/',
+// '\\' or NUL.
+bool IsPlainName(const std::string& name);
 
 // Writes `contents` to `file` atomically: a temporary file in the same
 // folder, flushed to disk, then a rename, so that a crash never leaves a

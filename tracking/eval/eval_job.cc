@@ -18,6 +18,7 @@
 #include "tracking/core/logging.h"
 #include "tracking/core/parallel_for.h"
 #include "tracking/core/text_io.h"
+#include "tracking/io/json_file.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -434,22 +435,21 @@ void WriteReportJson(const std::filesystem::path& file,
 
 EvalReport ReadReportJson(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::string text;
-  for (const std::string& line : ReadLines(file)) text += line + '\n';
-  ordered_json doc;
-  try {
-    doc = ordered_json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(name, std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object() || doc.value("format", "") != kReportFormat) {
+  const ordered_json doc = ReadJsonFile(file);
+  const auto format = doc.find("format");
+  if (!doc.is_object() || format == doc.end() || !format->is_string() ||
+      format->get_ref<const std::string&>() != kReportFormat) {
     throw DataError(name,
                     "not an rgbdtrack eval report (no \"format\": \"rgbdtrack-eval\")");
   }
-  if (doc.value("version", 0) != kReportVersion) {
+  // Not doc.value(): it throws nlohmann's raw type_error for a value of
+  // another type.
+  const auto version = doc.find("version");
+  if (version == doc.end() || !version->is_number_integer() ||
+      version->get<int64_t>() != kReportVersion) {
     throw DataError(
         name,
-        "report version " + (doc.contains("version") ? doc["version"].dump() : "none") +
+        "report version " + (version != doc.end() ? DescribeJson(*version) : "none") +
             " is not supported (expected " + std::to_string(kReportVersion) + ")");
   }
   EvalReport report;

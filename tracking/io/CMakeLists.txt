@@ -1,10 +1,11 @@
 # Sequence formats (PTB, TUM RGB-D, VOT), datasets and results files, frame
-# loading and the frame cache.
+# loading and the frame cache; the guarded JSON parsing of users' files.
 add_library(rgbd_tracking_io
   dataset.cc
   depth_codec.cc
   frame_cache.cc
   frame_loader.cc
+  json_file.cc
   ptb_format.cc
   sequence.cc
   sequence_info.cc
@@ -14,8 +15,9 @@ add_library(rgbd_tracking_io
 target_link_libraries(rgbd_tracking_io
   PUBLIC
     rgbd_tracking_core
+    # json_file.h exposes nlohmann's types
+    nlohmann_json::nlohmann_json
   PRIVATE
     opencv_imgcodecs
-    nlohmann_json::nlohmann_json
     Threads::Threads
 )

@@ -11,6 +11,7 @@
 #include "tracking/core/data_error.h"
 #include "tracking/core/logging.h"
 #include "tracking/core/text_io.h"
+#include "tracking/io/json_file.h"
 #include "tracking/io/sequence_info.h"
 #include "tracking/io/vot_format.h"
 
@@ -53,12 +54,7 @@ std::vector<ManifestEntry> ReadJsonManifest(const std::filesystem::path& file,
                                             const std::vector<std::string>& lines) {
   std::string text;
   for (const std::string& line : lines) text += line + '\n';
-  ordered_json doc;
-  try {
-    doc = ordered_json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(file.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const ordered_json doc = ParseJsonText(text, file);
   if (!doc.is_object() || !doc.contains("sequences") || !doc["sequences"].is_array()) {
     throw DataError(
         file.string(),
@@ -134,14 +130,7 @@ void CheckNames(const std::vector<ManifestEntry>& entries,
 }
 
 std::vector<std::string> ReadAttributes(const std::filesystem::path& file) {
-  ordered_json doc;
-  try {
-    std::string text;
-    for (const std::string& line : ReadLines(file)) text += line + '\n';
-    doc = ordered_json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(file.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const ordered_json doc = ReadJsonFile(file);
   std::vector<std::string> categories;
   std::set<std::string> warned;
   if (doc.is_object() && doc.contains("categories") && doc["categories"].is_array()) {

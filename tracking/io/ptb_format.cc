@@ -13,11 +13,13 @@
 #include "tracking/core/logging.h"
 #include "tracking/core/text_io.h"
 #include "tracking/io/depth_codec.h"
+#include "tracking/io/json_file.h"
 
 namespace rgbd::tracking {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 const std::vector<std::string> kXywhk = {"x", "y", "w", "h", "k"};
 const std::vector<std::string> kResultFields = {
@@ -25,22 +27,7 @@ const std::vector<std::string> kResultFields = {
 
 // ---- JSON ------------------------------------------------------------------
 
-json ParseJsonFile(const std::filesystem::path& file) {
-  std::string text;
-  for (const std::string& line : ReadLines(file)) text += line + '\n';
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into the line a person can go to.
-    const std::size_t end = std::min<std::size_t>(e.byte, text.size());
-    const int line =
-        1 + static_cast<int>(std::count(
-                text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
-    throw DataError(file.string(), line, std::string("invalid JSON: ") + e.what());
-  }
-}
-
-const json& RequireKey(const json& doc,
+const ordered_json& RequireKey(const ordered_json& doc,
                        const char* key,
                        const std::filesystem::path& file) {
   const auto it = doc.find(key);
@@ -50,29 +37,29 @@ const json& RequireKey(const json& doc,
   return *it;
 }
 
-int64_t RequireInteger(const json& value,
+int64_t RequireInteger(const ordered_json& value,
                        const std::string& what,
                        const std::filesystem::path& file) {
   if (!value.is_number_integer()) {
-    throw DataError(file.string(), what + " must be an integer, not " + value.dump());
+    throw DataError(file.string(), what + " must be an integer, not " + DescribeJson(value));
   }
   return value.get<int64_t>();
 }
 
-double RequireNumber(const json& value,
+double RequireNumber(const ordered_json& value,
                      const std::string& what,
                      const std::filesystem::path& file) {
   if (!value.is_number()) {
-    throw DataError(file.string(), what + " must be a number, not " + value.dump());
+    throw DataError(file.string(), what + " must be a number, not " + DescribeJson(value));
   }
   return value.get<double>();
 }
 
-std::vector<int64_t> RequireIntegerArray(const json& doc,
+std::vector<int64_t> RequireIntegerArray(const ordered_json& doc,
                                          const char* key,
                                          int64_t length,
                                          const std::filesystem::path& file) {
-  const json& array = RequireKey(doc, key, file);
+  const ordered_json& array = RequireKey(doc, key, file);
   if (!array.is_array())
     throw DataError(file.string(), std::string(key) + " must be an array");
   if (static_cast<int64_t>(array.size()) != length) {
@@ -90,9 +77,9 @@ std::vector<int64_t> RequireIntegerArray(const json& doc,
 }
 
 // K = [[fx, 0, cx], [0, fy, cy], [0, 0, 1]].
-void ReadK(const json& doc, const std::filesystem::path& file, Intrinsics* camera) {
-  const json& k = RequireKey(doc, "K", file);
-  const auto is_row = [](const json& row) { return row.is_array() && row.size() == 3; };
+void ReadK(const ordered_json& doc, const std::filesystem::path& file, Intrinsics* camera) {
+  const ordered_json& k = RequireKey(doc, "K", file);
+  const auto is_row = [](const ordered_json& row) { return row.is_array() && row.size() == 3; };
   if (!k.is_array() || k.size() != 3 || !std::all_of(k.begin(), k.end(), is_row)) {
     throw DataError(file.string(), "K must be a 3x3 array of numbers");
   }
@@ -107,7 +94,7 @@ void ReadK(const json& doc, const std::filesystem::path& file, Intrinsics* camer
 
 // "width" and "height" are this tool's additions; PTB's own files have
 // neither and are all 640x480, the default.
-void ReadImageSize(const json& doc,
+void ReadImageSize(const ordered_json& doc,
                    const std::filesystem::path& file,
                    Intrinsics* camera) {
   for (const auto& [key, field] :
@@ -133,7 +120,7 @@ std::string DepthName(int64_t timestamp, int64_t id) {
 // repeat, and folders hold stray extra frames.
 void ReadFramesJson(const std::filesystem::path& dir, SequenceInfo* info) {
   const std::filesystem::path file = dir / "frames.json";
-  const json doc = ParseJsonFile(file);
+  const ordered_json doc = ReadJsonFile(file);
   if (!doc.is_object()) throw DataError(file.string(), "expected a JSON object");
   const int64_t length = RequireInteger(RequireKey(doc, "length", file), "length", file);
   if (length < 0) throw DataError(file.string(), "length must not be negative");
@@ -154,16 +141,16 @@ void ReadFramesJson(const std::filesystem::path& dir, SequenceInfo* info) {
 }
 
 std::vector<std::string> ReadCategories(const std::filesystem::path& file) {
-  const json doc = ParseJsonFile(file);
+  const ordered_json doc = ReadJsonFile(file);
   if (!doc.is_object()) throw DataError(file.string(), "expected a JSON object");
   std::vector<std::string> categories;
   if (!doc.contains("categories")) return categories;
-  const json& array = doc["categories"];
-  const auto is_string = [](const json& v) { return v.is_string(); };
+  const ordered_json& array = doc["categories"];
+  const auto is_string = [](const ordered_json& v) { return v.is_string(); };
   if (!array.is_array() || !std::all_of(array.begin(), array.end(), is_string)) {
     throw DataError(file.string(), "categories must be an array of strings");
   }
-  for (const json& word : array) categories.push_back(word.get<std::string>());
+  for (const ordered_json& word : array) categories.push_back(word.get<std::string>());
   return categories;
 }
 

@@ -10,6 +10,7 @@
 
 #include "tracking/core/data_error.h"
 #include "tracking/core/text_io.h"
+#include "tracking/io/json_file.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -313,19 +314,7 @@ ParameterValues AllBaselineParameters(const BaselineOptions& options) {
 
 BaselineParameterFile ReadBaselineParameterFile(const std::filesystem::path& file) {
   const std::string where = file.string();
-  std::string text;
-  for (const std::string& line : ReadLines(file)) text += line + '\n';
-  ordered_json doc;
-  try {
-    doc = ordered_json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t end = std::min<std::size_t>(e.byte, text.size());
-    const int line =
-        1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
-    throw DataError(where, line, std::string("not valid JSON: ") + e.what());
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(where, std::string("not valid JSON: ") + e.what());
-  }
+  const ordered_json doc = ReadJsonFile(file);
   const char* kShape =
       "expected {\"tracker\": \"rgbdocc\", \"parameters\": {\"alpha\": 0.5, ...}}";
   if (!doc.is_object() || !doc.contains("parameters") || !doc["parameters"].is_object()) {

@@ -295,6 +295,27 @@ TEST_F(EvalJobTest, ShardsMergeIntoTheWholeReport) {
   EXPECT_THROW(ReadReportJson(dir_ / "other_format.json"), DataError);
 }
 
+// Once nlohmann's raw type_error.302 (through doc.value()), then a dump() of
+// whatever the value was.
+TEST_F(EvalJobTest, AReportWithAVersionOfAnotherTypeIsRefusedByName) {
+  test::WriteFile(dir_ / "v.json",
+                  R"({"format": "rgbdtrack-eval", "version": "one"})");
+  try {
+    ReadReportJson(dir_ / "v.json");
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("v.json: report version \"one\" is not supported"),
+              std::string::npos)
+        << e.what();
+  }
+  test::WriteFile(dir_ / "f.json", R"({"format": 3, "version": 1})");
+  EXPECT_THROW(ReadReportJson(dir_ / "f.json"), DataError);
+  test::WriteFile(dir_ / "deep.json",
+                  R"({"format": "rgbdtrack-eval", "version": )" +
+                      std::string(100000, '[') + std::string(100000, ']') + "}");
+  EXPECT_THROW(ReadReportJson(dir_ / "deep.json"), DataError);
+}
+
 TEST_F(EvalJobTest, ParsesShardsOneBased) {
   EXPECT_EQ(ParseShard("2/4")->index, 1);
   EXPECT_EQ(ParseShard("2/4")->count, 4);

@@ -4,6 +4,7 @@ foreach(name
     depth_codec
     frame_cache
     frame_loader
+    json_file
     ptb_format
     sequence
     sequence_info

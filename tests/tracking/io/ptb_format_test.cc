@@ -472,6 +472,33 @@ TEST_F(PtbBadInputTest, WrongTypes) {
                        "frames.json: expected a JSON object"));
 }
 
+// The message once printed value.dump(), which recursed through a 100,000-deep
+// array until the stack overflowed.
+TEST_F(PtbBadInputTest, DeeplyNestedValuesAreRefusedWithoutACrash) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  std::string text = doc_.dump(1);
+  const std::string length = "\"length\": 3";
+  ASSERT_NE(text.find(length), std::string::npos);
+  text.replace(text.find(length), length.size(), "\"length\": " + deep);
+  std::string message = ErrorWithFramesText(text);
+  EXPECT_TRUE(Contains(message, "frames.json:")) << message.substr(0, 300);
+  EXPECT_TRUE(Contains(message, "nested deeper than")) << message.substr(0, 300);
+
+  // Below the depth limit the value is described, not dumped.
+  json doc = doc_;
+  doc["imageFrameID"][1] = json::parse(std::string(20, '[') + std::string(20, ']'));
+  message = ErrorWithFramesJson(doc);
+  EXPECT_TRUE(Contains(message,
+                       "frames.json: imageFrameID[1] must be an integer, not an array "
+                       "of 1 entry"))
+      << message;
+  doc = doc_;
+  doc["length"] = std::string(100000, 'x');
+  message = ErrorWithFramesJson(doc);
+  EXPECT_TRUE(Contains(message, "length must be an integer")) << message.substr(0, 300);
+  EXPECT_LT(message.size(), 300u);
+}
+
 TEST_F(PtbBadInputTest, GroundTruthLineWithWrongFieldCount) {
   WriteFile(seq_ / "s.txt", "1,2,3,4,1\n1,2,3,4,2\n1,2,3\n");
   const std::string message = DataErrorOf([&] { ReadPtbSequence(seq_); });

@@ -167,8 +167,8 @@ TEST(BaselineParamsTest, MalformedFilesAreDataErrorsNamingTheFile) {
     }
   };
   expect_error(
-      "{\n  \"parameters\": {\n    \"alpha\": 0.5,,\n  }\n}\n", "not valid JSON", 3);
-  expect_error("", "not valid JSON");
+      "{\n  \"parameters\": {\n    \"alpha\": 0.5,,\n  }\n}\n", "invalid JSON", 3);
+  expect_error("", "invalid JSON");
   expect_error("[1, 2]", "expected {\"tracker\"");
   expect_error("{\"tracker\": \"rgbdocc\"}", "expected {\"tracker\"");
   expect_error("{\"tracker\": \"kcf\", \"parameters\": {}}", "not a baseline variant");
