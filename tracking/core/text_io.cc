@@ -82,7 +82,9 @@ bool IsInsideFolder(const std::filesystem::path& path,
   std::error_code ec;
   const std::filesystem::path real_path = std::filesystem::weakly_canonical(path, ec);
   if (ec) return false;
-  const std::filesystem::path real_folder = std::filesystem::weakly_canonical(folder, ec);
+  // The folder of a list file given as "rgb.txt" is "".
+  const std::filesystem::path real_folder =
+      std::filesystem::weakly_canonical(folder.empty() ? "." : folder, ec);
   if (ec) return false;
   const auto inner = Components(real_path);
   const auto outer = Components(real_folder);

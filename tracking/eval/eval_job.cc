@@ -467,6 +467,12 @@ EvalReport ReadReportJson(const std::filesystem::path& file) {
     for (const ordered_json& item : doc.at("sequences")) {
       EvalSequence sequence;
       sequence.name = item.at("name").get<std::string>();
+      // Merged reports name results files by it.
+      if (!IsPlainName(sequence.name)) {
+        throw DataError(name,
+                        "sequence name \"" + Excerpt(sequence.name) +
+                            "\" is not a folder name; refused");
+      }
       sequence.categories = item.at("categories").get<std::vector<std::string>>();
       sequence.index = item.at("index").get<int>();
       if (item.contains("speed") && item["speed"].is_number()) {

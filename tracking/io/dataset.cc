@@ -123,6 +123,14 @@ void CheckNames(const std::vector<ManifestEntry>& entries,
   for (const ManifestEntry& entry : entries) {
     if (entry.name.empty())
       throw DataError(file.string(), "a sequence has an empty name");
+    // The name becomes a folder to read and a results file to write:
+    // "../x" or "/tmp/x" would take both outside the folders the user chose.
+    if (!IsPlainName(entry.name)) {
+      throw DataError(file.string(),
+                      "sequence name \"" + Excerpt(entry.name) +
+                          "\" is not a folder name (it must not be \".\" or \"..\" "
+                          "or hold '/' or '\\'); refused");
+    }
     if (!seen.insert(entry.name).second) {
       throw DataError(file.string(), "sequence \"" + entry.name + "\" is listed twice");
     }

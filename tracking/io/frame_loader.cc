@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tracking/core/data_error.h"
+#include "tracking/core/text_io.h"
 #include "tracking/io/depth_codec.h"
 
 namespace rgbd::tracking {
@@ -62,15 +65,87 @@ std::string TruncationProblem(const Bytes& bytes) {
 }
 
 Bytes ReadBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(file, ec);
-    throw DataError(file.string(), exists ? "cannot open image" : "image file not found");
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) {
+    throw DataError(file.string(), "image file not found");
   }
-  Bytes bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Checked before the open: opening a FIFO blocks until a writer comes.
+  if (std::filesystem::is_directory(status)) {
+    throw DataError(file.string(), "is a folder, not an image file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw DataError(file.string(),
+                    "is not a regular file (a FIFO, socket or device); frames must be "
+                    "image files");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec || size > kMaxImageFileBytes) {
+    throw DataError(file.string(),
+                    "image file larger than " +
+                        std::to_string(kMaxImageFileBytes >> 20) + " MB; refused");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DataError(file.string(), "cannot open image");
+  // One byte more than the cap tells a file that grew since the check.
+  Bytes bytes(static_cast<std::size_t>(size) + 1);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (in.bad()) throw DataError(file.string(), "cannot read image");
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  if (bytes.size() > size) {
+    throw DataError(file.string(), "image file changed while it was read");
+  }
   return bytes;
+}
+
+uint32_t BigEndian(const Bytes& bytes, std::size_t at, int n) {
+  uint32_t value = 0;
+  for (int i = 0; i < n; ++i) value = (value << 8) | bytes[at + static_cast<std::size_t>(i)];
+  return value;
+}
+
+// The size a PNG's IHDR or a JPEG's SOF declares, read before decoding;
+// empty when the bytes are neither or the header is malformed.
+std::optional<cv::Size> DeclaredSize(const Bytes& bytes) {
+  if (StartsWith(bytes, kPngSignature.data(), kPngSignature.size())) {
+    // IHDR is always the first chunk: length 13, "IHDR", width, height, ...
+    const uchar ihdr[] = {'I', 'H', 'D', 'R'};
+    if (bytes.size() < 33 || BigEndian(bytes, 8, 4) != 13 ||
+        !std::equal(ihdr, ihdr + 4, bytes.begin() + 12)) {
+      return std::nullopt;
+    }
+    const uint32_t width = BigEndian(bytes, 16, 4);
+    const uint32_t height = BigEndian(bytes, 20, 4);
+    if (width > 1u << 30 || height > 1u << 30) return std::nullopt;
+    return cv::Size(static_cast<int>(width), static_cast<int>(height));
+  }
+  if (bytes.size() < 4 || bytes[0] != 0xFF || bytes[1] != 0xD8) return std::nullopt;
+  // JPEG: marker segments FF xx [length(2) ...] up to the frame header.
+  std::size_t at = 2;
+  while (at + 4 <= bytes.size()) {
+    if (bytes[at] != 0xFF) return std::nullopt;
+    const uchar marker = bytes[at + 1];
+    if (marker == 0xFF) {  // fill byte
+      ++at;
+      continue;
+    }
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {  // no length
+      at += 2;
+      continue;
+    }
+    const std::size_t length = BigEndian(bytes, at + 2, 2);
+    const bool frame_header = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 &&
+                              marker != 0xC8 && marker != 0xCC;
+    if (frame_header) {
+      // length(2) precision(1) height(2) width(2)
+      if (at + 9 > bytes.size()) return std::nullopt;
+      return cv::Size(static_cast<int>(BigEndian(bytes, at + 7, 2)),
+                      static_cast<int>(BigEndian(bytes, at + 5, 2)));
+    }
+    if (marker == 0xDA || length < 2) return std::nullopt;  // scan before any frame
+    at += 2 + length;
+  }
+  return std::nullopt;
 }
 
 std::string SizeText(int width, int height) {
@@ -88,30 +163,57 @@ void CheckDepth(const cv::Mat& raw, const std::filesystem::path& file) {
                       " channel(s); depth must be a 16-bit single-channel PNG");
 }
 
+std::string DepthSizeProblem(const cv::Size& depth,
+                             const cv::Mat& color,
+                             const FrameFiles& files) {
+  return "depth image is " + SizeText(depth.width, depth.height) +
+         " but the colour image " + files.color.filename().string() + " is " +
+         SizeText(color);
+}
+
+std::string CameraSizeProblem(const cv::Size& color, const Intrinsics& camera) {
+  return "image is " + SizeText(color.width, color.height) +
+         " but the sequence's camera is " + SizeText(camera.width, camera.height);
+}
+
 void CheckSizes(const cv::Mat& color,
                 const cv::Mat& depth,
                 const FrameFiles& files,
                 const Intrinsics& camera) {
   if (color.size() != depth.size()) {
-    throw DataError(files.depth.string(),
-                    "depth image is " + SizeText(depth) + " but the colour image " +
-                        files.color.filename().string() + " is " + SizeText(color));
+    throw DataError(files.depth.string(), DepthSizeProblem(depth.size(), color, files));
   }
   if (color.cols != camera.width || color.rows != camera.height) {
-    throw DataError(files.color.string(),
-                    "image is " + SizeText(color) + " but the sequence's camera is " +
-                        SizeText(camera.width, camera.height));
+    throw DataError(files.color.string(), CameraSizeProblem(color.size(), camera));
   }
 }
 
-}  // namespace
-
-cv::Mat ReadImageFile(const std::filesystem::path& file, int flags) {
+// ReadImageFile with `check_size` called on the declared size before the
+// decode, to refuse an image of the wrong size without decoding it.
+cv::Mat ReadImage(const std::filesystem::path& file,
+                  int flags,
+                  const std::function<void(const cv::Size&)>& check_size) {
   const Bytes bytes = ReadBytes(file);
   if (bytes.empty()) throw DataError(file.string(), "empty image file");
   if (const std::string problem = TruncationProblem(bytes); !problem.empty()) {
     throw DataError(file.string(), problem);
   }
+  // Only PNG and JPEG are frames; OpenCV's other decoders are not reached by
+  // a file that merely claims an image extension.
+  const std::optional<cv::Size> size = DeclaredSize(bytes);
+  if (!size) {
+    throw DataError(file.string(),
+                    "cannot decode image: not a PNG or JPEG file, or its header is "
+                    "malformed");
+  }
+  if (size->width <= 0 || size->height <= 0 ||
+      int64_t{size->width} * size->height > kMaxImagePixels) {
+    throw DataError(file.string(),
+                    "image header declares " + SizeText(size->width, size->height) +
+                        ", more than the " + std::to_string(kMaxImagePixels >> 20) +
+                        " megapixels read; refused without decoding");
+  }
+  if (check_size) check_size(*size);
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, flags);
@@ -120,6 +222,28 @@ cv::Mat ReadImageFile(const std::filesystem::path& file, int flags) {
   }
   if (image.empty()) throw DataError(file.string(), "cannot decode image");
   return image;
+}
+
+// A JPEG's EXIF orientation may turn the decoded image; the exact size is
+// checked again after decoding.
+bool SameSizeMaybeTurned(const cv::Size& declared, int width, int height) {
+  return (declared.width == width && declared.height == height) ||
+         (declared.width == height && declared.height == width);
+}
+
+}  // namespace
+
+cv::Mat ReadImageFile(const std::filesystem::path& file, int flags) {
+  return ReadImage(file, flags, nullptr);
+}
+
+void RequireInSequence(const std::filesystem::path& file,
+                       const std::filesystem::path& dir) {
+  if (!IsInsideFolder(file, dir)) {
+    throw DataError(file.string(),
+                    "lies outside the sequence folder " + dir.string() +
+                        " once symlinks are resolved; refused");
+  }
 }
 
 RgbdFrame LoadFrame(const SequenceInfo& info, int index) {
@@ -133,8 +257,21 @@ RgbdFrame LoadFrame(const SequenceInfo& info, int index) {
   frame.camera = info.camera;
   frame.color_timestamp_us = files.color_timestamp_us;
   frame.depth_timestamp_us = files.depth_timestamp_us;
-  frame.color = ReadImageFile(files.color, cv::IMREAD_COLOR);
-  const cv::Mat raw = ReadImageFile(files.depth, cv::IMREAD_UNCHANGED);
+  if (!info.dir.empty()) {
+    RequireInSequence(files.color, info.dir);
+    RequireInSequence(files.depth, info.dir);
+  }
+  const Intrinsics& camera = info.camera;
+  frame.color = ReadImage(files.color, cv::IMREAD_COLOR, [&](const cv::Size& size) {
+    if (!SameSizeMaybeTurned(size, camera.width, camera.height)) {
+      throw DataError(files.color.string(), CameraSizeProblem(size, camera));
+    }
+  });
+  const cv::Mat raw = ReadImage(files.depth, cv::IMREAD_UNCHANGED, [&](const cv::Size& size) {
+    if (!SameSizeMaybeTurned(size, frame.color.cols, frame.color.rows)) {
+      throw DataError(files.depth.string(), DepthSizeProblem(size, frame.color, files));
+    }
+  });
   CheckDepth(raw, files.depth);
   CheckSizes(frame.color, raw, files, info.camera);
   frame.depth = DecodeDepth(raw, info.depth_encoding);

@@ -144,6 +144,7 @@ std::vector<TumEntry> ReadTumList(const std::filesystem::path& file) {
     if (fields.size() < 2) {
       throw DataError(file.string(), line.number, "expected \"timestamp filename\"");
     }
+    ResolveInFolder(file.parent_path(), fields[1], file, line.number);
     entries.push_back({ParseTimestampUs(fields[0], file, line.number), fields[1]});
   }
   return entries;
@@ -201,6 +202,10 @@ std::vector<TumPair> ReadTumAssociations(const std::filesystem::path& file) {
     if (fields.size() < 4) {
       throw DataError(
           file.string(), line.number, "expected \"timestamp file timestamp file\"");
+    }
+    // Before DepthComesFirst opens them.
+    for (const std::string* name : {&fields[1], &fields[3]}) {
+      ResolveInFolder(file.parent_path(), *name, file, line.number);
     }
     if (!decided) {
       depth_first = DepthComesFirst(fields[1], fields[3], file, line.number);

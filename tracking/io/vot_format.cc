@@ -77,6 +77,19 @@ struct Channels {
   FramePattern depth;
 };
 
+// The frames of a pattern stay in the sequence folder: the pattern comes
+// from the internet with the rest of the sequence. The frame number is
+// digits only, so frame 1 stands for all of them; a frame that is a symlink
+// out of the folder is refused by LoadFrame.
+FramePattern ParseChannel(const std::string& text,
+                          const std::filesystem::path& dir,
+                          const std::filesystem::path& file,
+                          int line) {
+  FramePattern pattern = ParsePattern(text, file, line);
+  ResolveInFolder(dir, pattern.Format(1), file, line);
+  return pattern;
+}
+
 Channels ReadChannels(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "sequence";
   Channels channels;
@@ -91,8 +104,12 @@ Channels ReadChannels(const std::filesystem::path& dir) {
     }
     const std::string key = Trim(line.text.substr(0, equals));
     const std::string value = Trim(line.text.substr(equals + 1));
-    if (key == "channels.color") channels.color = ParsePattern(value, file, line.number);
-    if (key == "channels.depth") channels.depth = ParsePattern(value, file, line.number);
+    if (key == "channels.color") {
+      channels.color = ParseChannel(value, dir, file, line.number);
+    }
+    if (key == "channels.depth") {
+      channels.depth = ParseChannel(value, dir, file, line.number);
+    }
   }
   return channels;
 }
@@ -129,7 +146,9 @@ void CutToLength(std::vector<T>* values,
   values->resize(length);
 }
 
-Intrinsics NominalCamera(const std::filesystem::path& first_color) {
+Intrinsics NominalCamera(const std::filesystem::path& dir,
+                         const std::filesystem::path& first_color) {
+  RequireInSequence(first_color, dir);
   const cv::Mat image = ReadImageFile(first_color, cv::IMREAD_COLOR);
   Intrinsics camera;
   camera.width = image.cols;
@@ -175,7 +194,7 @@ SequenceInfo ReadVotSequence(const std::filesystem::path& dir) {
     throw DataError(missing.string(),
                     "image file not found: the sequence has no frame 1");
   }
-  info.camera = NominalCamera(info.frames.front().color);
+  info.camera = NominalCamera(dir, info.frames.front().color);
 
   if (const auto gt = dir / "groundtruth.txt"; IsFile(gt)) {
     info.ground_truth = ReadVotGroundTruth(gt);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
@@ -51,6 +53,53 @@ TEST(TextIoTest, ReadLinesOfMissingFileNamesIt) {
   std::filesystem::create_directories(dir / "folder.txt");
   const std::string folder = DataErrorOf([&] { ReadLines(dir / "folder.txt"); });
   EXPECT_NE(folder.find("folder.txt: is a folder"), std::string::npos) << folder;
+}
+
+// A FIFO given as a list or ground truth blocked the open for ever.
+TEST(TextIoTest, ReadLinesRefusesWhatIsNotARegularFile) {
+  TempDir dir;
+  ASSERT_EQ(::mkfifo((dir / "gt.txt").c_str(), 0600), 0);
+  const std::string message = DataErrorOf([&] { ReadLines(dir / "gt.txt"); });
+  EXPECT_NE(message.find("gt.txt: is not a regular file"), std::string::npos) << message;
+}
+
+TEST(TextIoTest, ExcerptCutsLongTextAtACharacter) {
+  EXPECT_EQ(Excerpt("short"), "short");
+  EXPECT_EQ(Excerpt(std::string(1 << 20, 'x')), std::string(80, 'x') + "...");
+  // "é" is two bytes; the cut does not split it.
+  EXPECT_EQ(Excerpt("ab\xC3\xA9", 3), "ab...");
+}
+
+TEST(TextIoTest, PathsFromASequenceStayInsideIt) {
+  TempDir outside;
+  WriteFile(outside / "decoy.png", "x");
+  TempDir dir;
+  std::filesystem::create_directories(dir / "seq" / "rgb");
+  const auto seq = dir / "seq";
+  EXPECT_EQ(ResolveInFolder(seq, "rgb/1.png", seq / "rgb.txt", 2), seq / "rgb/1.png");
+  EXPECT_EQ(ResolveInFolder(seq, "rgb/../2.png", seq / "rgb.txt", 2), seq / "rgb/../2.png");
+  for (const std::string& name : {(outside / "decoy.png").string(),
+                                  std::string("../x.png"),
+                                  std::string("rgb/../../x.png")}) {
+    const std::string message =
+        DataErrorOf([&] { ResolveInFolder(seq, name, seq / "rgb.txt", 7); });
+    EXPECT_NE(message.find("rgb.txt:7: \"" + name + "\""), std::string::npos) << message;
+  }
+  std::filesystem::create_symlink(outside / "decoy.png", seq / "rgb" / "3.png");
+  EXPECT_FALSE(IsInsideFolder(seq / "rgb" / "3.png", seq));
+  std::filesystem::create_directory_symlink(outside.path(), seq / "out");
+  EXPECT_FALSE(IsInsideFolder(seq / "out" / "decoy.png", seq));
+  EXPECT_TRUE(IsInsideFolder(seq / "rgb" / "new.png", seq / "rgb" / ".." / ""));
+}
+
+TEST(TextIoTest, PlainNamesHaveNoPathInThem) {
+  EXPECT_TRUE(IsPlainName("bear_front"));
+  EXPECT_TRUE(IsPlainName("a..b"));
+  for (const std::string& name : {std::string(""), std::string("."), std::string(".."),
+                                  std::string("a/b"), std::string("/tmp"),
+                                  std::string("a\\b"), std::string("a\0b", 3)}) {
+    EXPECT_FALSE(IsPlainName(name)) << name;
+  }
 }
 
 TEST(TextIoTest, FrameLinesDropTrailingBlanksButRefuseInnerOnes) {

@@ -142,6 +142,27 @@ TEST(DatasetTest, ReadsADatasetFromItsManifest) {
   ExpectDataError([&] { ReadDataset(dir / "nothing"); }, "nothing");
 }
 
+// The name becomes the sequence folder read and the results file written
+// (track --dataset wrote outside --out, eval read from there).
+TEST(DatasetTest, SequenceNamesThatArePathsAreRefused) {
+  test::TempDir outside;
+  MakePtbSequence(outside / "decoy", {Box{0, 0, 10, 10}});
+  test::TempDir dir;
+  MakePtbSequence(dir / "s1", {Box{0, 0, 10, 10}});
+  const std::string up = "../" + outside.path().filename().string() + "/decoy";
+  const std::string absolute = (outside / "decoy").string();
+  for (const std::string& name : {up, absolute, std::string("s1/."), std::string("..")}) {
+    test::WriteFile(dir / "manifest.json",
+                    R"({"sequences": [{"name": "s1"}, {"name": ")" + name + "\"}]}");
+    ExpectDataError([&] { ReadDataset(dir.path()); }, "manifest.json");
+    test::WriteFile(dir / "m.csv", "name\ns1\n" + name + ",human\n");
+    ExpectDataError([&] { ReadManifest(dir / "m.csv"); }, "m.csv");
+  }
+  fs::remove(dir / "manifest.json");
+  test::WriteFile(dir / "list.txt", "s1\n" + up + "\n");
+  ExpectDataError([&] { ReadDataset(dir.path()); }, "list.txt");
+}
+
 TEST(DatasetTest, WithoutAManifestListsTheSequenceFolders) {
   test::TempDir dir;
   MakePtbSequence(dir / "zeta", {Box{0, 0, 10, 10}});

@@ -1,6 +1,10 @@
 #include "tracking/io/frame_loader.h"
 
+#include <cstdint>
 #include <stdexcept>
+#include <string>
+
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -217,6 +221,129 @@ TEST_F(FrameLoaderTest, ReadsJpegAndRefusesATruncatedOne) {
 TEST_F(FrameLoaderTest, TrailingBytesAfterIendAreAccepted) {
   const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
   WriteFile(info.frames[0].color, ReadFile(info.frames[0].color) + "trailer");
+  EXPECT_EQ(cv::norm(LoadFrame(info, 0).color, TestColor(1), cv::NORM_INF), 0.0);
+}
+
+// ---- hostile frames (issue 15) ---------------------------------------------
+
+uint32_t Crc32(const std::string& bytes) {
+  uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char byte : bytes) {
+    crc ^= byte;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string BigEndian32(uint32_t value) {
+  return {static_cast<char>(value >> 24),
+          static_cast<char>(value >> 16),
+          static_cast<char>(value >> 8),
+          static_cast<char>(value)};
+}
+
+std::string PngChunk(const std::string& type, const std::string& data) {
+  return BigEndian32(static_cast<uint32_t>(data.size())) + type + data +
+         BigEndian32(Crc32(type + data));
+}
+
+// A well-formed PNG of 45 bytes, signature, IHDR and IEND, that declares a
+// `width` x `height` 8-bit RGB image: decoders allocate it all first.
+std::string PngDeclaring(uint32_t width, uint32_t height) {
+  const std::string ihdr =
+      BigEndian32(width) + BigEndian32(height) + std::string("\x08\x02\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + PngChunk("IHDR", ihdr) +
+         PngChunk("IEND", "");
+}
+
+TEST_F(FrameLoaderTest, AHugeDeclaredImageIsRefusedWithoutDecoding) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  WriteFile(info.frames[0].color, PngDeclaring(20000, 20000));
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("c.png: image header declares 20000x20000"), std::string::npos)
+      << message;
+  try {
+    ReadImageFile(info.frames[0].color, cv::IMREAD_UNCHANGED);
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("declares 20000x20000"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(FrameLoaderTest, AHeaderOfAnotherSizeIsRefusedBeforeDecoding) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  const std::string good_color = ReadFile(info.frames[0].color);
+  WriteFile(info.frames[0].color, PngDeclaring(4000, 3000));
+  std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("c.png: image is 4000x3000 but the sequence's camera is 64x48"),
+            std::string::npos)
+      << message;
+  WriteFile(info.frames[0].color, good_color);
+  WriteFile(info.frames[0].depth, PngDeclaring(4000, 3000));
+  message = ErrorOf(info);
+  EXPECT_NE(
+      message.find("d.png: depth image is 4000x3000 but the colour image c.png is 64x48"),
+      std::string::npos)
+      << message;
+}
+
+TEST_F(FrameLoaderTest, AFifoFrameIsRefusedWithoutHanging) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  std::filesystem::remove(info.frames[0].color);
+  ASSERT_EQ(::mkfifo(info.frames[0].color.c_str(), 0600), 0);
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("c.png: is not a regular file"), std::string::npos) << message;
+}
+
+TEST_F(FrameLoaderTest, AFolderFrameIsNamed) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  std::filesystem::remove(info.frames[0].depth);
+  std::filesystem::create_directory(info.frames[0].depth);
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("d.png: is a folder, not an image file"), std::string::npos)
+      << message;
+}
+
+TEST_F(FrameLoaderTest, DevicesAndHugeFilesAreNotRead) {
+  // Inside the folder, so that only the file checks can refuse it.
+  const std::filesystem::path zero = dir_ / "zero.png";
+  std::filesystem::create_symlink("/dev/zero", zero);
+  try {
+    ReadImageFile(zero, cv::IMREAD_UNCHANGED);
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero.png: is not a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+  // Sparse: no 65 MB written.
+  const std::filesystem::path big = dir_ / "big.png";
+  WriteFile(big, PngDeclaring(64, 48));
+  std::filesystem::resize_file(big, kMaxImageFileBytes + 1);
+  try {
+    ReadImageFile(big, cv::IMREAD_UNCHANGED);
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.png: image file larger than 64 MB"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(FrameLoaderTest, FramesThatAreSymlinksOutOfTheFolderAreRefused) {
+  TempDir outside;
+  ASSERT_TRUE(cv::imwrite((outside / "decoy.png").string(), TestColor(2)));
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  std::filesystem::remove(info.frames[0].color);
+  std::filesystem::create_symlink(outside / "decoy.png", info.frames[0].color);
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("c.png: lies outside the sequence folder"), std::string::npos)
+      << message;
+  // A link that stays inside is followed.
+  std::filesystem::remove(info.frames[0].color);
+  ASSERT_TRUE(cv::imwrite((dir_ / "real.png").string(), TestColor(1)));
+  std::filesystem::create_symlink(dir_ / "real.png", info.frames[0].color);
   EXPECT_EQ(cv::norm(LoadFrame(info, 0).color, TestColor(1), cv::NORM_INF), 0.0);
 }
 

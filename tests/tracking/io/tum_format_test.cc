@@ -24,10 +24,13 @@ bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// A copy of the sample's lists beside links to its image folders.
+// A copy of the sample's lists and image folders (7 MB). Not links to the
+// folders: a list may not lead outside its sequence folder, symlinks
+// included.
 void LinkSample(const std::filesystem::path& sample, const std::filesystem::path& dir) {
-  std::filesystem::create_directory_symlink(sample / "rgb", dir / "rgb");
-  std::filesystem::create_directory_symlink(sample / "depth", dir / "depth");
+  std::filesystem::copy(sample / "rgb", dir / "rgb", std::filesystem::copy_options::recursive);
+  std::filesystem::copy(
+      sample / "depth", dir / "depth", std::filesystem::copy_options::recursive);
   std::filesystem::copy_file(sample / "rgb.txt", dir / "rgb.txt");
   std::filesystem::copy_file(sample / "depth.txt", dir / "depth.txt");
 }
@@ -225,6 +228,43 @@ TEST(TumFormatTest, BadListLinesNameFileAndLine) {
   WriteFile(dir / "associations.txt", "1.0 depth/1.png 1.0\n");
   message = DataErrorOf([&] { ReadTumAssociations(dir / "associations.txt"); });
   EXPECT_TRUE(Contains(message, "associations.txt:1:")) << message;
+}
+
+// Sequences come from the internet: /etc/passwd was opened from a list.
+TEST(TumFormatTest, ListEntriesOutsideTheSequenceFolderAreRefused) {
+  TempDir outside;
+  const cv::Mat color = testing::TestColor(64, 48, 1);
+  const cv::Mat depth = testing::TestDepth(64, 48, 1);
+  ASSERT_TRUE(cv::imwrite((outside / "decoy.png").string(), color));
+  ASSERT_TRUE(cv::imwrite((outside / "decoy_depth.png").string(), depth));
+  TempDir dir;
+  const std::filesystem::path seq = dir / "seq";
+  std::filesystem::create_directories(seq / "rgb");
+  ASSERT_TRUE(cv::imwrite((seq / "rgb" / "1.png").string(), color));
+  ASSERT_TRUE(cv::imwrite((seq / "depth.png").string(), depth));
+  const std::string decoy = (outside / "decoy.png").string();
+  const std::string relative =
+      "../../" + outside.path().filename().string() + "/decoy.png";
+  for (const std::string& name : {decoy, relative, std::string("rgb/../../x.png")}) {
+    WriteFile(seq / "rgb.txt", "# colour\n1.0 rgb/1.png\n2.0 " + name + "\n");
+    WriteFile(seq / "depth.txt", "1.0 depth.png\n2.0 depth.png\n");
+    const std::string message = DataErrorOf([&] { ReadTumSequence(seq); });
+    EXPECT_TRUE(Contains(message, "rgb.txt:3: \"" + name + "\"")) << message;
+  }
+  // A symlink in the folder to a file outside it.
+  std::filesystem::create_symlink(outside / "decoy.png", seq / "rgb" / "2.png");
+  WriteFile(seq / "rgb.txt", "1.0 rgb/1.png\n2.0 rgb/2.png\n");
+  std::string message = DataErrorOf([&] { ReadTumSequence(seq); });
+  EXPECT_TRUE(Contains(message, "rgb.txt:2: \"rgb/2.png\" lands outside")) << message;
+
+  std::filesystem::remove(seq / "rgb.txt");
+  std::filesystem::remove(seq / "depth.txt");
+  WriteFile(seq / "associations.txt",
+            "1.0 rgb/1.png 1.0 depth.png\n2.0 rgb/1.png 2.0 " +
+                (outside / "decoy_depth.png").string() + "\n");
+  message = DataErrorOf([&] { ReadTumSequence(seq); });
+  EXPECT_TRUE(Contains(message, "associations.txt:2:")) << message;
+  EXPECT_TRUE(Contains(message, "is not a path inside the sequence folder")) << message;
 }
 
 TEST(TumFormatTest, ListsWithoutImagesAreAnError) {

@@ -175,6 +175,38 @@ TEST(VotFormatTest, BadSequenceFiles) {
   EXPECT_TRUE(Contains(message, "sequence:3: expected key=value")) << message;
 }
 
+// A pattern once read and tracked frames outside the folder, with exit 0.
+TEST(VotFormatTest, ChannelPatternsOutsideTheSequenceFolderAreRefused) {
+  TempDir outside;
+  WriteFrames(outside.path(), 1, 2);
+  TempDir dir;
+  const std::filesystem::path seq = dir / "seq";
+  WriteFrames(seq, 1, 2);
+  const std::string up =
+      "../../" + outside.path().filename().string() + "/color/%08d.jpg";
+  const std::string absolute = (outside / "color").string() + "/%08d.jpg";
+  for (const std::string& pattern : {up, absolute}) {
+    WriteFile(seq / "sequence", "fps=30\nchannels.color=" + pattern + "\n");
+    const std::string message = DataErrorOf([&] { ReadVotSequence(seq); });
+    EXPECT_TRUE(Contains(message, "sequence:2:")) << message;
+    EXPECT_TRUE(Contains(message, "sequence folder")) << message;
+  }
+  // A link to a folder outside, named like a channel's folder.
+  std::filesystem::create_directory_symlink(outside / "depth", seq / "linked");
+  WriteFile(seq / "sequence", "channels.depth=linked/%08d.png\n");
+  const std::string message = DataErrorOf([&] { ReadVotSequence(seq); });
+  EXPECT_TRUE(Contains(message, "sequence:1: \"linked/00000001.png\" lands outside"))
+      << message;
+  // A first colour frame that is a symlink out of the folder.
+  std::filesystem::remove(seq / "sequence");
+  std::filesystem::remove(seq / "color" / "00000001.jpg");
+  std::filesystem::create_symlink(outside / "color" / "00000001.jpg",
+                                  seq / "color" / "00000001.jpg");
+  const std::string first = DataErrorOf([&] { ReadVotSequence(seq); });
+  EXPECT_TRUE(Contains(first, "00000001.jpg: lies outside the sequence folder"))
+      << first;
+}
+
 TEST(VotFormatTest, PercentSignsInPatternsAreEscaped) {
   TempDir dir;
   WriteFrames(dir.path(), 1, 2, "c%%/%03d.png", "depth/%08d.png");
