@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -233,7 +234,7 @@ double ParseNumber(const std::string& text,
   if (!parsed || std::isinf(value)) {
     throw DataError(file.string(),
                     line,
-                    std::string(field_name) + " is not a number: \"" + text + "\"");
+                    std::string(field_name) + " is not a number: \"" + Excerpt(text) + "\"");
   }
   return value;
 }
@@ -248,13 +249,15 @@ std::vector<double> ParseNumberRow(const std::string& line,
   const std::vector<std::string> fields = SplitFields(line, separator);
   if (fields.size() < min_fields || fields.size() > max_fields) {
     const std::string expected =
-        min_fields == max_fields
-            ? std::to_string(min_fields)
+        min_fields == max_fields ? std::to_string(min_fields)
+        // "no upper limit" (VOT polygons) is SIZE_MAX, not a count to print.
+        : max_fields == std::numeric_limits<std::size_t>::max()
+            ? "at least " + std::to_string(min_fields)
             : std::to_string(min_fields) + " to " + std::to_string(max_fields);
     throw DataError(file.string(),
                     line_number,
                     "expected " + expected + " fields, found " +
-                        std::to_string(fields.size()) + ": \"" + line + "\"");
+                        std::to_string(fields.size()) + ": \"" + Excerpt(line) + "\"");
   }
   std::vector<double> values;
   values.reserve(fields.size());

@@ -47,7 +47,7 @@ FramePattern ParsePattern(const std::string& text,
                           int line) {
   const auto fail = [&]() -> FramePattern {
     throw DataError(
-        file.string(), line, "\"" + text + "\" must hold one frame number such as %08d");
+        file.string(), line, "\"" + Excerpt(text) + "\" must hold one frame number such as %08d");
   };
   std::size_t percent = std::string::npos;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -100,7 +100,7 @@ Channels ReadChannels(const std::filesystem::path& dir) {
     const std::size_t equals = line.text.find('=');
     if (equals == std::string::npos) {
       throw DataError(
-          file.string(), line.number, "expected key=value: \"" + line.text + "\"");
+          file.string(), line.number, "expected key=value: \"" + Excerpt(line.text) + "\"");
     }
     const std::string key = Trim(line.text.substr(0, equals));
     const std::string value = Trim(line.text.substr(equals + 1));

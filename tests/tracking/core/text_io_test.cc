@@ -92,6 +92,24 @@ TEST(TextIoTest, PathsFromASequenceStayInsideIt) {
   EXPECT_TRUE(IsInsideFolder(seq / "rgb" / "new.png", seq / "rgb" / ".." / ""));
 }
 
+TEST(TextIoTest, RowMessagesAreShortAndSayAtLeastForNoUpperLimit) {
+  TempDir dir;
+  std::string message = DataErrorOf([&] {
+    ParseNumberRow("1,2,3", dir / "gt.txt", 4, 4, std::numeric_limits<std::size_t>::max());
+  });
+  EXPECT_NE(message.find("gt.txt:4: expected at least 4 fields, found 3"),
+            std::string::npos)
+      << message;
+  // A 20 MB line was echoed whole.
+  message = DataErrorOf(
+      [&] { ParseNumberRow(std::string(20 << 20, 'x'), dir / "gt.txt", 1, 4, 4); });
+  EXPECT_LT(message.size(), 200u);
+  message = DataErrorOf([&] {
+    ParseNumberRow("1,2,3," + std::string(1 << 20, 'y'), dir / "gt.txt", 1, 4, 4);
+  });
+  EXPECT_LT(message.size(), 200u);
+}
+
 TEST(TextIoTest, PlainNamesHaveNoPathInThem) {
   EXPECT_TRUE(IsPlainName("bear_front"));
   EXPECT_TRUE(IsPlainName("a..b"));

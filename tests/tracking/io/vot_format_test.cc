@@ -232,7 +232,7 @@ TEST(VotFormatTest, GroundTruthPolygonsNaNAndErrors) {
   EXPECT_TRUE(Contains(message, "g.txt:2: expected x,y,w,h or a polygon")) << message;
   WriteFile(dir / "g.txt", "1,2,3\n");
   message = DataErrorOf([&] { ReadVotGroundTruth(dir / "g.txt"); });
-  EXPECT_TRUE(Contains(message, "g.txt:1: expected 4 to")) << message;
+  EXPECT_TRUE(Contains(message, "g.txt:1: expected at least 4 fields")) << message;
   WriteFile(dir / "g.txt", "1,2,3,4\n1,2,abc,4\n");
   message = DataErrorOf([&] { ReadVotGroundTruth(dir / "g.txt"); });
   EXPECT_TRUE(Contains(message, "g.txt:2: w is not a number")) << message;
