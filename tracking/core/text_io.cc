@@ -1,11 +1,13 @@
 #include "tracking/core/text_io.h"
 
+#include <algorithm>
 #include <cctype>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -63,9 +65,69 @@ bool IsFolder(const std::filesystem::path& path) {
   return std::filesystem::is_directory(path, ec);
 }
 
+namespace {
+
+// The path's components without the empty one a trailing '/' gives.
+std::vector<std::filesystem::path> Components(const std::filesystem::path& path) {
+  std::vector<std::filesystem::path> parts;
+  for (const std::filesystem::path& part : path) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  return parts;
+}
+
+}  // namespace
+
+bool IsInsideFolder(const std::filesystem::path& path,
+                    const std::filesystem::path& folder) {
+  std::error_code ec;
+  const std::filesystem::path real_path = std::filesystem::weakly_canonical(path, ec);
+  if (ec) return false;
+  // The folder of a list file given as "rgb.txt" is "".
+  const std::filesystem::path real_folder =
+      std::filesystem::weakly_canonical(folder.empty() ? "." : folder, ec);
+  if (ec) return false;
+  const auto inner = Components(real_path);
+  const auto outer = Components(real_folder);
+  return inner.size() >= outer.size() &&
+         std::equal(outer.begin(), outer.end(), inner.begin());
+}
+
+std::filesystem::path ResolveInFolder(const std::filesystem::path& dir,
+                                      const std::string& name,
+                                      const std::filesystem::path& list,
+                                      int line) {
+  const std::filesystem::path relative(name);
+  if (relative.is_absolute() || relative.has_root_name() ||
+      name.find('\0') != std::string::npos) {
+    throw DataError(list.string(),
+                    line,
+                    "\"" + Excerpt(name) +
+                        "\" is not a path inside the sequence folder (absolute paths "
+                        "are refused)");
+  }
+  const std::filesystem::path file = dir / relative;
+  if (!IsInsideFolder(file, dir)) {
+    throw DataError(list.string(),
+                    line,
+                    "\"" + Excerpt(name) + "\" lands outside the sequence folder " +
+                        dir.string() + " (through \"..\" or a symlink); refused");
+  }
+  return file;
+}
+
+bool IsPlainName(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." &&
+         name.find_first_of(std::string("/\\\0", 3)) == std::string::npos;
+}
+
 std::vector<std::string> ReadLines(const std::filesystem::path& file) {
   // An ifstream opens a folder and reads it as empty.
   if (IsFolder(file)) throw DataError(file.string(), "is a folder, not a file");
+  // A FIFO would block the open, a device (/dev/zero) be read forever.
+  if (std::error_code ec; std::filesystem::exists(file, ec) && !IsFile(file)) {
+    throw DataError(file.string(), "is not a regular file");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     std::error_code ec;
@@ -122,6 +184,14 @@ std::string ToLower(std::string text) {
   return text;
 }
 
+std::string Excerpt(const std::string& text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  std::size_t end = max_chars;
+  // Back up to the first byte of a UTF-8 character (continuations are 10xxxxxx).
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end) + "...";
+}
+
 std::string Trim(const std::string& text) {
   std::size_t begin = 0;
   std::size_t end = text.size();
@@ -164,7 +234,7 @@ double ParseNumber(const std::string& text,
   if (!parsed || std::isinf(value)) {
     throw DataError(file.string(),
                     line,
-                    std::string(field_name) + " is not a number: \"" + text + "\"");
+                    std::string(field_name) + " is not a number: \"" + Excerpt(text) + "\"");
   }
   return value;
 }
@@ -179,13 +249,15 @@ std::vector<double> ParseNumberRow(const std::string& line,
   const std::vector<std::string> fields = SplitFields(line, separator);
   if (fields.size() < min_fields || fields.size() > max_fields) {
     const std::string expected =
-        min_fields == max_fields
-            ? std::to_string(min_fields)
+        min_fields == max_fields ? std::to_string(min_fields)
+        // "no upper limit" (VOT polygons) is SIZE_MAX, not a count to print.
+        : max_fields == std::numeric_limits<std::size_t>::max()
+            ? "at least " + std::to_string(min_fields)
             : std::to_string(min_fields) + " to " + std::to_string(max_fields);
     throw DataError(file.string(),
                     line_number,
                     "expected " + expected + " fields, found " +
-                        std::to_string(fields.size()) + ": \"" + line + "\"");
+                        std::to_string(fields.size()) + ": \"" + Excerpt(line) + "\"");
   }
   std::vector<double> values;
   values.reserve(fields.size());
