@@ -75,9 +75,10 @@ TEST_F(TuneCommandTest, TuneWritesParamsThatTrackApplies) {
   const tracking::BaselineParameterFile params =
       tracking::ReadBaselineParameterFile(out / "params.json");
   EXPECT_EQ(params.tracker, "rgbdocc");
-  // alpha: 5 candidates and 0.5; lost_confidence: 8 and the current value.
+  // alpha: 0 and 3 shares of its range; lost_confidence: 8 and the
+  // current value.
   const std::vector<std::string> log = tracking::ReadLines(out / "tune_log.tsv");
-  ASSERT_EQ(log.size(), 1u + 6u + 9u) << test::ReadFile(out / "tune_log.tsv");
+  ASSERT_EQ(log.size(), 1u + 4u + 9u) << test::ReadFile(out / "tune_log.tsv");
   EXPECT_EQ(log[1].rfind("1\talpha\t0\t", 0), 0u) << log[1];
 
   const CommandRun tracked = RunRgbdtrack(
@@ -148,7 +149,7 @@ TEST_F(TuneCommandTest, BadInputIsOneClearMessage) {
 TEST_F(TuneCommandTest, ListsParametersAndExplainsTheSplit) {
   CommandRun run = RunRgbdtrack("tune --list-params");
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.out.find("*alpha\t0.5\t[0, 4]\treal\t"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("*alpha\t0\t[0, 4]\treal\t"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("depth.agree_sigmas"), std::string::npos);
   run = RunRgbdtrack("tune --help");
   ASSERT_EQ(run.status, 0);

@@ -526,7 +526,9 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   if (!recovered) {
     state_.detector_confidence = 0.0;
     if (options_.report_visible_part && depth && state_.target.IsValid()) {
-      if (const MaybeBox part = VisiblePart(frame)) return Output(*part, options_.lost_confidence);
+      // A low confidence: depth alone found it, the detector did not.
+      constexpr double kVisiblePartConfidence = 0.1;
+      if (const MaybeBox part = VisiblePart(frame)) return Output(*part, kVisiblePartConfidence);
     }
     return TrackResult{std::nullopt, 0.0};
   }

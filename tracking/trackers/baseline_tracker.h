@@ -36,10 +36,22 @@ struct BaselineOptions {
 
   SvmDetectorOptions detector;  // detector.hog.use_depth follows use_depth_features
   FlowTrackerOptions flow;
-  DepthModelOptions depth;
+  // The depth model's options; the box is re-centred 0.3 of the way to the
+  // agreeing pixels' centroid (recentre_rate; the annotator's default is
+  // 0.5): chosen by `rgbdtrack tune` on the tune split's odd seeds (50
+  // sequences), 62.6 % success against 58.7 at 0.5 and 61.4 without
+  // re-centring.
+  DepthModelOptions depth = [] {
+    DepthModelOptions d;
+    d.recentre_rate = 0.3;
+    return d;
+  }();
 
-  // Fusion weight alpha of the flow tracker's vote.
-  double alpha = 0.5;
+  // Fusion weight alpha of the flow tracker's vote. 0: the flow predicts
+  // where the detector searches but does not vote (the paper's 0.5 scored
+  // 62.6 % on the tune split's odd seeds, 0 scored 64.4; chosen there by
+  // `rgbdtrack tune`).
+  double alpha = 0.0;
   // Detection searches a region this many times the box's size around the
   // position the flow predicts, at these scales of the last box.
   double search_factor = 2.0;
@@ -50,6 +62,9 @@ struct BaselineOptions {
   // each side: a target 20 px a frame fast leaves a region of twice its
   // size in one frame.
   double velocity_rate = 0.5;
+  // speed_search_margin: 0 (off). On the tune split's odd seeds 0.6 scored
+  // 65.3 % against 64.8, under the 1-point gain the tuner needs (values a
+  // step apart differ by up to 2.5 points there: noise); and 1.5 63.5.
   double speed_search_margin = 0.0;
   // A box with depth on fewer than min_valid_depth of its pixels (a black
   // or shiny target, beyond the sensor's range) is not judged by its depth:
@@ -80,10 +95,18 @@ struct BaselineOptions {
   // Occlusion state: entered when O_i > occlusion_enter and c_d of the best
   // candidate < occlusion_max_confidence, or when no candidate agrees with
   // the target's depth.
+  // occlusion_enter: the tuner's pass over it (0.7 scored 66.7 % on the
+  // tune split's odd seeds against 65.3 at 0.35; 66.1 at 0.49, 64.7 at
+  // 0.55: noisy) ran with lost_confidence 0 and speed_search_margin 0.6,
+  // both set back under the 1-point rule, so it does not carry over; 0.35
+  // stays until a pass in this context.
   double occlusion_enter = 0.35;
   double occlusion_max_confidence = 0.6;
   // Below this fused confidence (c / (1 + alpha)) the tracker outputs no
-  // box even outside the occlusion state.
+  // box even outside the occlusion state. On the tune split's odd seeds 0
+  // scored 64.8 % against 64.4 at 0.15, under the tuner's 1-point gain;
+  // 0.15 stays (with 0 the demo's hidden person keeps a box on 26 of 26
+  // frames, 0 of 26 with 0.15).
   double lost_confidence = 0.15;
   // Recovery: a candidate's area at least recover_min_area of the target's
   // area before the occlusion, at most recover_max_occluder_overlap of it

@@ -37,8 +37,10 @@ struct CoordinateSearchOptions {
   int rounds = 2;
   // A value replaces the current one only when its success is higher by at
   // least this many points (percent): differences of a few frames on a tune
-  // split are noise, and chasing them overfits it.
-  double min_gain = 0.3;
+  // split are noise, and chasing them overfits it. 1 point: on 50 sequences
+  // of the tune split, values one step apart scored up to 2.5 points apart
+  // with no trend (occlusion_enter 0.49, 0.55, 0.7: 66.1, 64.7, 66.7).
+  double min_gain = 1.0;
 
   // rounds >= 1, min_gain >= 0, and known, distinct parameter names.
   bool Check() const;

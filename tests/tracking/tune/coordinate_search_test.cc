@@ -44,8 +44,16 @@ CoordinateSearchOptions Search(std::vector<std::string> parameters,
   return options;
 }
 
+// The defaults with the paper's alpha of 0.5 (the tuned default is 0, whose
+// candidates are shares of the range), so that the figures below stay put.
+BaselineOptions PaperAlpha() {
+  BaselineOptions options;
+  options.alpha = 0.5;
+  return options;
+}
+
 TEST(CoordinateSearchTest, CandidateValues) {
-  const BaselineOptions defaults;
+  const BaselineOptions defaults = PaperAlpha();
   // alpha (0.5, range [0, 4]): the factors, and 0 (the term off).
   EXPECT_EQ(CandidateValues(defaults, "alpha"),
             (std::vector<double>{0.0, 0.25, 0.35, 0.7, 1.0}));
@@ -81,7 +89,7 @@ TEST(CoordinateSearchTest, MovesOnlyAboveTheMinimumGain) {
       return 0.5 + (o.alpha == 0.7 ? bonus : 0.0);
     };
     const std::optional<CoordinateSearchResult> result =
-        CoordinateSearch(BaselineOptions(), Search({"alpha"}), objective.Get());
+        CoordinateSearch(PaperAlpha(), Search({"alpha"}), objective.Get());
     ASSERT_TRUE(result);
     EXPECT_DOUBLE_EQ(result->start_score.success, 0.5);
     // Every batch holds the current value and its candidates, ascending.
@@ -128,7 +136,7 @@ TEST(CoordinateSearchTest, ClimbsSeveralParametersAndStopsWhenARoundChangesNothi
   std::vector<double> fractions;
   std::vector<std::size_t> logged;  // log rows at each after_pass
   const std::optional<CoordinateSearchResult> result = CoordinateSearch(
-      BaselineOptions(),
+      PaperAlpha(),
       options,
       objective.Get(),
       [&](const TuneProgress& p) {
@@ -151,7 +159,7 @@ TEST(CoordinateSearchTest, ClimbsSeveralParametersAndStopsWhenARoundChangesNothi
   EXPECT_EQ(result->rounds_run, 2);
   EXPECT_EQ(result->passes, 4);
   EXPECT_NEAR(result->best_score.success - result->start_score.success,
-              objective.success(result->best) - objective.success(BaselineOptions()),
+              objective.success(result->best) - objective.success(PaperAlpha()),
               1e-12);
   // The start is not changed; progress never decreases and ends at 1.
   EXPECT_EQ(result->start.alpha, 0.5);
@@ -167,7 +175,7 @@ TEST(CoordinateSearchTest, NaNNeverWinsAndTiesGoToTheSmallerValue) {
     return o.alpha == 0.35 || o.alpha == 1.0 ? 0.6 : 0.5;
   };
   const std::optional<CoordinateSearchResult> result =
-      CoordinateSearch(BaselineOptions(), Search({"alpha"}), objective.Get());
+      CoordinateSearch(PaperAlpha(), Search({"alpha"}), objective.Get());
   ASSERT_TRUE(result);
   ASSERT_EQ(result->changes.size(), 1u);
   EXPECT_EQ(result->changes[0].to, 0.35);
@@ -177,31 +185,31 @@ TEST(CoordinateSearchTest, CancelAndBadInput) {
   FakeObjective objective;
   objective.success = [](const BaselineOptions& o) { return o.alpha; };
   EXPECT_FALSE(CoordinateSearch(
-      BaselineOptions(), Search({"alpha"}), objective.Get(), [](const TuneProgress&) {
+      PaperAlpha(), Search({"alpha"}), objective.Get(), [](const TuneProgress&) {
         return false;
       }));
   const TuneObjective cancelled = [](const std::vector<BaselineOptions>&,
                                      const ProgressCallback&) {
     return std::optional<std::vector<ConfigScore>>();
   };
-  EXPECT_FALSE(CoordinateSearch(BaselineOptions(), Search({"alpha"}), cancelled));
+  EXPECT_FALSE(CoordinateSearch(PaperAlpha(), Search({"alpha"}), cancelled));
   const TuneObjective short_answer = [](const std::vector<BaselineOptions>&,
                                         const ProgressCallback&) {
     return std::optional<std::vector<ConfigScore>>(std::vector<ConfigScore>(1));
   };
-  EXPECT_THROW(CoordinateSearch(BaselineOptions(), Search({"alpha"}), short_answer),
+  EXPECT_THROW(CoordinateSearch(PaperAlpha(), Search({"alpha"}), short_answer),
                std::logic_error);
-  EXPECT_THROW(CoordinateSearch(BaselineOptions(), Search({"alpah"}), objective.Get()),
+  EXPECT_THROW(CoordinateSearch(PaperAlpha(), Search({"alpah"}), objective.Get()),
                std::invalid_argument);
   EXPECT_THROW(
-      CoordinateSearch(BaselineOptions(), Search({"alpha", "alpha"}), objective.Get()),
+      CoordinateSearch(PaperAlpha(), Search({"alpha", "alpha"}), objective.Get()),
       std::invalid_argument);
   CoordinateSearchOptions no_rounds = Search({"alpha"});
   no_rounds.rounds = 0;
-  EXPECT_THROW(CoordinateSearch(BaselineOptions(), no_rounds, objective.Get()),
+  EXPECT_THROW(CoordinateSearch(PaperAlpha(), no_rounds, objective.Get()),
                std::invalid_argument);
   EXPECT_THROW(
-      CoordinateSearch(BaselineOptions(), Search({"alpha"}, -1.0), objective.Get()),
+      CoordinateSearch(PaperAlpha(), Search({"alpha"}, -1.0), objective.Get()),
       std::invalid_argument);
   // The default list names registered parameters.
   EXPECT_TRUE(Search(DefaultTuneParameters()).Check());

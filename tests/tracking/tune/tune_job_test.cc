@@ -54,11 +54,13 @@ TEST_F(TuneJobTest, WritesParamsAndLogTheSameWithOneAndTwoThreads) {
   EXPECT_EQ(log, test::ReadFile(out2 / "tune_log.tsv"));
   EXPECT_EQ(test::ReadFile(out1 / "params.json"), test::ReadFile(out2 / "params.json"));
 
-  // A header and one row per configuration: alpha's 5 candidates and 0.5.
+  // A header and one row per configuration: alpha at its default 0 and 5,
+  // 10 and 25 % of its range [0, 4].
   const std::vector<std::string> lines = ReadLines(out1 / "tune_log.tsv");
-  ASSERT_EQ(lines.size(), 7u) << log;
+  ASSERT_EQ(lines.size(), 5u) << log;
   EXPECT_EQ(lines[0], "round\tparameter\tvalue\tsuccess\tauc\tcurrent\taccepted");
-  EXPECT_EQ(lines[4].substr(0, 12), "1\talpha\t0.5\t") << lines[4];
+  EXPECT_EQ(lines[1].substr(0, 10), "1\talpha\t0\t") << lines[1];
+  EXPECT_EQ(lines[2].substr(0, 12), "1\talpha\t0.2\t") << lines[2];
 
   // params.json holds the chosen values and loads as track --params does.
   const BaselineParameterFile params = ReadBaselineParameterFile(out1 / "params.json");
@@ -98,7 +100,7 @@ TEST_F(TuneJobTest, StartFileAndBadInput) {
   two_params.max_sequences = 1;
   two_params.search.parameters = {"alpha", "update_interval"};
   EXPECT_FALSE(TuneJob(two_params).Run([](const TuneProgress& p) { return p.step < 2; }));
-  EXPECT_EQ(ReadLines(out / "stopped" / "tune_log.tsv").size(), 1u + 6u);
+  EXPECT_EQ(ReadLines(out / "stopped" / "tune_log.tsv").size(), 1u + 4u);
   EXPECT_FALSE(IsFile(out / "stopped" / "params.json"));
 
   test::WriteFile(out / "bad.json", "{\"parameters\": {\"alpha\": -1}}");
