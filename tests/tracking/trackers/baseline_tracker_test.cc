@@ -246,8 +246,9 @@ TEST(BaselineTrackerTest, TargetWithoutDepthFallsBackOnColour) {
   const Clip clip = Render(spec, 60);
   ASSERT_TRUE(clip.truth[0].has_value());
   const Box start = *clip.truth[0];
+  const BaselineOptions defaults;
   ASSERT_LT(ValidDepthFraction(clip.frames[0].depth, ScaledAboutCenter(start, 0.5)),
-            BaselineOptions{}.min_valid_depth);
+            defaults.min_valid_depth);
   for (const char* variant : {"rgbdocc", "rgbocc"}) {
     BaselineTracker tracker(BaselineVariant(variant), variant);
     tracker.Init(clip.frames[0], start);
