@@ -9,7 +9,6 @@
 
 #include "tracking/core/text_io.h"
 
-
 namespace rgbd::tracking {
 namespace {
 
@@ -102,18 +101,16 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   const Box clipped = CheckedBox(frame, box, "Init");
   width_ = frame.color.cols;
   height_ = frame.color.rows;
-  // A target the sensor barely reads (black, shiny, out of range) is
-  // tracked on colour: its depth HOG would be noise and its depth model the
-  // background's.
-  const bool readable = HasDepth(frame) && DepthReadable(frame, ScaledAboutCenter(clipped, 0.5));
-  SvmDetectorOptions detector_options = options_.detector;
-  detector_options.hog.use_depth = options_.use_depth_features && readable;
-  detector_ = SvmDetector(detector_options);
-  detector_.Train(frame, clipped);
   box_ = clipped;
   StartFrom(frame, options_.use_depth_model && HasDepth(frame)
                        ? FitTargetDepth(frame.depth, box_, options_.depth)
                        : DepthGaussian{});
+  // A target the sensor barely reads (black, shiny, out of range; StartFrom
+  // set sparse_depth_) gets no depth HOG: it would be noise.
+  SvmDetectorOptions detector_options = options_.detector;
+  detector_options.hog.use_depth = options_.use_depth_features && HasDepth(frame) && !sparse_depth_;
+  detector_ = SvmDetector(detector_options);
+  detector_.Train(frame, clipped);
   depth_velocity_mm_ = 0.0;
   updates_ = 0;
   initialised_ = true;

@@ -117,9 +117,6 @@ struct BaselineOptions {
   // When the best candidate's c_d is below redetect_confidence the detector
   // also searches the wider region of the occlusion state around the box.
   double redetect_confidence = 0.4;
-  // While occluded the search region starts at this many times the target's
-  // size around the occluder and the last box and grows by
-  // recovery_search_growth a frame.
   // While occluded and not recovered, the box around what is still
   // visible of the target (pixels at its depth near its last box, as
   // TightenToDepth finds them, not under the occluder's model) is reported
@@ -128,6 +125,9 @@ struct BaselineOptions {
   // no box there is a miss. The models do not learn from it.
   bool report_visible_part = true;
   double visible_part_min_agreement = 0.1;
+  // While occluded the search region starts at this many times the target's
+  // size around the occluder and the last box and grows by
+  // recovery_search_growth a frame.
   double recovery_search_factor = 3.0;
   double recovery_search_growth = 0.1;
   double max_recovery_search_factor = 8.0;

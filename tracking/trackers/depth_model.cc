@@ -53,6 +53,19 @@ struct BoxGrid {
   }
 };
 
+// The fraction of the box's sampled pixels (inside the image, missing depth
+// counted as 0) for which `counts(depth)` holds; 0 for a box outside.
+template <typename Predicate>
+double FractionOfBox(const cv::Mat& depth, const Box& box, int max_samples, Predicate&& counts) {
+  const BoxGrid grid(depth, box, max_samples);
+  int pixels = 0, counted = 0;
+  grid.ForEach(depth, [&](int, int, uint16_t d) {
+    ++pixels;
+    if (counts(d)) ++counted;
+  });
+  return pixels > 0 ? static_cast<double>(counted) / pixels : 0.0;
+}
+
 // TightenToDepth: a pixel within this of a row's plane depth (or three
 // times the Kinect's noise there) lies on the plane.
 constexpr double kPlaneToleranceMm = 40.0;
@@ -439,24 +452,12 @@ double OcclusionLikelihood(const cv::Mat& depth,
                            const DepthGaussian& target,
                            int max_samples) {
   if (!target.IsValid()) return 0.0;
-  const BoxGrid grid(depth, box, max_samples);
   const double threshold = target.mean_mm - target.sigma_mm;
-  int pixels = 0, front = 0;
-  grid.ForEach(depth, [&](int, int, uint16_t d) {
-    ++pixels;
-    if (d > 0 && d < threshold) ++front;
-  });
-  return pixels > 0 ? static_cast<double>(front) / pixels : 0.0;
+  return FractionOfBox(depth, box, max_samples, [&](uint16_t d) { return d > 0 && d < threshold; });
 }
 
 double ValidDepthFraction(const cv::Mat& depth, const Box& box, int max_samples) {
-  const BoxGrid grid(depth, box, max_samples);
-  int pixels = 0, valid = 0;
-  grid.ForEach(depth, [&](int, int, uint16_t d) {
-    ++pixels;
-    if (d > 0) ++valid;
-  });
-  return pixels > 0 ? static_cast<double>(valid) / pixels : 0.0;
+  return FractionOfBox(depth, box, max_samples, [](uint16_t d) { return d > 0; });
 }
 
 double DepthAgreement(const cv::Mat& depth,
@@ -465,14 +466,10 @@ double DepthAgreement(const cv::Mat& depth,
                       double sigmas,
                       int max_samples) {
   if (!target.IsValid()) return 0.0;
-  const BoxGrid grid(depth, box, max_samples);
   const double reach = sigmas * target.sigma_mm;
-  int pixels = 0, agree = 0;
-  grid.ForEach(depth, [&](int, int, uint16_t d) {
-    ++pixels;
-    if (d > 0 && std::abs(d - target.mean_mm) <= reach) ++agree;
+  return FractionOfBox(depth, box, max_samples, [&](uint16_t d) {
+    return d > 0 && std::abs(d - target.mean_mm) <= reach;
   });
-  return pixels > 0 ? static_cast<double>(agree) / pixels : 0.0;
 }
 
 MaybeBox TightenToDepth(const cv::Mat& depth,

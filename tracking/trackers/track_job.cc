@@ -42,6 +42,11 @@ Box InitBox(const SequenceInfo& info) {
                   "in its first frame");
 }
 
+void ResetRunRandomness() {
+  SeedThreadRand(1);
+  cv::theRNG() = cv::RNG();
+}
+
 std::optional<TrackRun> RunTracker(Tracker& tracker,
                                    Sequence& sequence,
                                    const ProgressCallback& progress) {
@@ -51,11 +56,7 @@ std::optional<TrackRun> RunTracker(Tracker& tracker,
   const int length = sequence.Length();
   if (length == 0) return run;
   const Box init = InitBox(sequence.Info());
-  // OpenCV's legacy trackers draw from rand(), MIL from cv::theRNG(), both
-  // one state per thread: every run starts from a fresh thread's states, so
-  // its boxes do not depend on what the worker tracked before.
-  SeedThreadRand(1);
-  cv::theRNG() = cv::RNG();
+  ResetRunRandomness();
   tracker.Init(*sequence.Frame(0), init);
   run.results.reserve(length);
   run.results.push_back({init, 1.0});

@@ -43,6 +43,12 @@ struct TrackRun {
 // sequence folder when there is none.
 Box InitBox(const SequenceInfo& info);
 
+// OpenCV's legacy trackers draw from rand(), MIL from cv::theRNG(), both
+// one state per thread: RunTracker (and any loop that runs trackers as it
+// does) resets both before Init, so that a run's boxes do not depend on what
+// the worker tracked before.
+void ResetRunRandomness();
+
 // Runs `tracker` over `sequence` from its init box. `progress` is called
 // after each frame with the fraction done; returning false cancels and
 // RunTracker returns none. Throws DataError for an unreadable frame or a

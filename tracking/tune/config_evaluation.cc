@@ -4,10 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include <opencv2/core.hpp>
-
 #include "tracking/core/parallel_for.h"
-#include "tracking/core/thread_rand.h"
 #include "tracking/io/sequence.h"
 #include "tracking/trackers/baseline_params.h"
 #include "tracking/trackers/track_job.h"
@@ -61,8 +58,7 @@ std::optional<ConfigEvaluation> ConfigEvaluator::Evaluate(
           // draws are the SVM's, which reseeds rand() at every training, so
           // interleaving K trackers frame by frame gives each the boxes of
           // a run alone (config_evaluation_test checks it).
-          SeedThreadRand(1);
-          cv::theRNG() = cv::RNG();
+          ResetRunRandomness();
           trackers[k]->Init(*first, init);
           results[k].reserve(length);
           results[k].push_back({init, 1.0});
