@@ -276,6 +276,19 @@ MaybeBox BoxFromXywh(const double* xywh, const std::filesystem::path& file, int 
     throw DataError(
         file.string(), line, "a box is either all NaN (no target) or all numbers");
   }
+  if (!(xywh[2] > 0.0 && xywh[3] > 0.0)) {
+    throw DataError(file.string(), line,
+                    "a box needs a positive width and height, not " + FormatNumber(xywh[2]) +
+                        " x " + FormatNumber(xywh[3]));
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (std::fabs(xywh[i]) > kMaxBoxCoordinate) {
+      throw DataError(file.string(), line,
+                      "a box coordinate of " + FormatNumber(xywh[i]) +
+                          " pixels is beyond any image (at most " +
+                          FormatNumber(kMaxBoxCoordinate) + ")");
+    }
+  }
   return Box{xywh[0], xywh[1], xywh[2], xywh[3]};
 }
 

@@ -55,8 +55,13 @@ std::vector<double> ParseNumberRow(const std::string& line,
                                    std::size_t max_fields,
                                    const std::vector<std::string>& names = {});
 
-// x, y, w, h as read from a ground-truth line: none when all four are NaN.
-// Throws DataError(file, line) when only some are NaN.
+// No image is this many pixels across: a box coordinate beyond it is
+// garbage (and its area would overflow what the metrics compute).
+inline constexpr double kMaxBoxCoordinate = 1e5;
+
+// x, y, w, h as read from a box line: none when all four are NaN. Throws
+// DataError(file, line) when only some are NaN, when the width or height is
+// not positive, or when a coordinate's magnitude exceeds kMaxBoxCoordinate.
 MaybeBox BoxFromXywh(const double* xywh, const std::filesystem::path& file, int line);
 
 // A number for a text file: integers without a decimal point, "NaN" for NaN,

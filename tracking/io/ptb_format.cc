@@ -266,21 +266,34 @@ std::vector<TrackResult> ReadPtbResults(const std::filesystem::path& file) {
   const std::vector<std::string> lines = ReadFrameLines(file);
   std::vector<TrackResult> results;
   results.reserve(lines.size());
+  int zero_rows = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int line = static_cast<int>(i + 1);
     const std::vector<double> v =
         ParseNumberRow(lines[i], file, line, 4, 6, kResultFields);
-    const double xywh[4] = {v[0], v[1], v[2] - v[0], v[3] - v[1]};
     TrackResult result;
-    result.box = BoxFromXywh(xywh, file, line);
+    if (v.size() == 6) result.confidence = v[5];
     if (v.size() >= 5) {
       if (v[4] != 0.0 && v[4] != 1.0) {
         throw DataError(
             file.string(), line, "flag must be 0 or 1, not " + FormatNumber(v[4]));
       }
-      if (v[4] == 1.0) result.box.reset();
+      if (v[4] == 1.0) {  // no box: the coordinates are not read
+        results.push_back(result);
+        continue;
+      }
     }
-    if (v.size() == 6) result.confidence = v[5];
+    if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0) {
+      // Some trackers write zeros for "no box".
+      if (zero_rows++ == 0) {
+        LogWarning(file.string() + ":" + std::to_string(line) +
+                   ": an all-zero box is read as no box (and so on every such line)");
+      }
+      results.push_back(result);
+      continue;
+    }
+    const double xywh[4] = {v[0], v[1], v[2] - v[0], v[3] - v[1]};
+    result.box = BoxFromXywh(xywh, file, line);
     results.push_back(result);
   }
   return results;

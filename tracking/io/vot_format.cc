@@ -175,7 +175,8 @@ MaybeBox PolygonBounds(const std::vector<double>& v,
     y0 = std::min(y0, v[i + 1]);
     y1 = std::max(y1, v[i + 1]);
   }
-  return Box{x0, y0, x1 - x0, y1 - y0};
+  const double xywh[4] = {x0, y0, x1 - x0, y1 - y0};
+  return BoxFromXywh(xywh, file, line);  // a degenerate or far-off polygon is refused
 }
 
 }  // namespace
@@ -216,6 +217,7 @@ std::vector<MaybeBox> ReadVotGroundTruth(const std::filesystem::path& file) {
   const std::vector<std::string> lines = ReadFrameLines(file);
   std::vector<MaybeBox> boxes;
   boxes.reserve(lines.size());
+  int zero_rows = 0;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int line = static_cast<int>(i + 1);
     if (Trim(lines[i]).rfind('m', 0) == 0) {
@@ -230,7 +232,14 @@ std::vector<MaybeBox> ReadVotGroundTruth(const std::filesystem::path& file) {
                                                  4,
                                                  std::numeric_limits<std::size_t>::max(),
                                                  {"x", "y", "w", "h"});
-    if (v.size() == 4) {
+    if (v.size() == 4 && v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0) {
+      // The long-term sets' "target absent" in some versions.
+      if (zero_rows++ == 0) {
+        LogWarning(file.string() + ":" + std::to_string(line) +
+                   ": an all-zero box is read as no target (and so on every such line)");
+      }
+      boxes.push_back(std::nullopt);
+    } else if (v.size() == 4) {
       boxes.push_back(BoxFromXywh(v.data(), file, line));
     } else if (v.size() >= 6 && v.size() % 2 == 0) {
       boxes.push_back(PolygonBounds(v, file, line));

@@ -195,8 +195,25 @@ TEST(TextIoTest, BoxFromXywh) {
   const double none[4] = {nan, nan, nan, nan};
   EXPECT_FALSE(BoxFromXywh(none, "g.txt", 1).has_value());
   const double mixed[4] = {1, nan, 3, 4};
-  const std::string message = DataErrorOf([&] { BoxFromXywh(mixed, "g.txt", 3); });
+  std::string message = DataErrorOf([&] { BoxFromXywh(mixed, "g.txt", 3); });
   EXPECT_NE(message.find("g.txt:3:"), std::string::npos) << message;
+  // Negative, zero-size and far-off boxes are refused with the file and line.
+  const double negative[4] = {10, 10, -5, 4};
+  message = DataErrorOf([&] { BoxFromXywh(negative, "g.txt", 4); });
+  EXPECT_NE(message.find("g.txt:4: a box needs a positive width and height, not -5 x 4"),
+            std::string::npos)
+      << message;
+  const double flat[4] = {10, 10, 5, 0};
+  message = DataErrorOf([&] { BoxFromXywh(flat, "g.txt", 5); });
+  EXPECT_NE(message.find("g.txt:5: a box needs a positive width"), std::string::npos) << message;
+  const double far[4] = {1e300, 10, 5, 5};
+  message = DataErrorOf([&] { BoxFromXywh(far, "g.txt", 6); });
+  EXPECT_NE(message.find("g.txt:6: a box coordinate of"), std::string::npos) << message;
+  const double huge[4] = {0, 0, 5, 2e5};
+  message = DataErrorOf([&] { BoxFromXywh(huge, "g.txt", 7); });
+  EXPECT_NE(message.find("beyond any image"), std::string::npos) << message;
+  const double off_image[4] = {-30, -20, 5, 5};  // outside the image but plausible: kept
+  EXPECT_EQ(BoxFromXywh(off_image, "g.txt", 8), MaybeBox(Box{-30, -20, 5, 5}));
 }
 
 TEST(TextIoTest, FormatNumberIsShortAndRoundTrips) {

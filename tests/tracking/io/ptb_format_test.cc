@@ -564,6 +564,32 @@ TEST(PtbResultsTest, BadResultLines) {
   WriteFile(dir / "r.txt", "1,2,3,4\n1,2,x2,4\n");
   message = DataErrorOf([&] { ReadPtbResults(dir / "r.txt"); });
   EXPECT_TRUE(Contains(message, "r.txt:2: x2 is not a number")) << message;
+  // x2 left of x1: refused, not an area below zero in the metrics.
+  WriteFile(dir / "r.txt", "1,2,3,4\n50,2,30,40,0\n");
+  message = DataErrorOf([&] { ReadPtbResults(dir / "r.txt"); });
+  EXPECT_TRUE(Contains(message, "r.txt:2: a box needs a positive width and height, not -20 x 38"))
+      << message;
+  WriteFile(dir / "r.txt", "1,2,3,4\n1,2,3,1e300\n");
+  message = DataErrorOf([&] { ReadPtbResults(dir / "r.txt"); });
+  EXPECT_TRUE(Contains(message, "r.txt:2: a box coordinate of")) << message;
+}
+
+// A row flagged "no target" is not read further; all zeros (some trackers'
+// "no box") is no box, with one warning naming the file and first line.
+TEST(PtbResultsTest, FlaggedAndAllZeroRowsAreNoBox) {
+  TempDir dir;
+  WriteFile(dir / "r.txt", "1,2,11,22\n0,0,0,0\n5,5,-3,0,1\n0,0,0,0,0,0.2\n");
+  std::vector<std::string> warnings;
+  const int id = AddLogSink([&](LogLevel level, const std::string& message) {
+    if (level == LogLevel::kWarning) warnings.push_back(message);
+  });
+  const auto read = ReadPtbResults(dir / "r.txt");
+  RemoveLogSink(id);
+  ASSERT_EQ(read.size(), 4u);
+  EXPECT_EQ(read[0].box, MaybeBox(Box{1, 2, 10, 20}));
+  EXPECT_FALSE(read[1].box || read[2].box || read[3].box);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(Contains(warnings[0], "r.txt:2: an all-zero box is read as no box")) << warnings[0];
 }
 
 }  // namespace

@@ -242,6 +242,19 @@ TEST(VotFormatTest, GroundTruthPolygonsNaNAndErrors) {
   WriteFile(dir / "g.txt", "1,2,3,4,5,nan,7,8\n");
   message = DataErrorOf([&] { ReadVotGroundTruth(dir / "g.txt"); });
   EXPECT_TRUE(Contains(message, "g.txt:1: a polygon is either all NaN")) << message;
+  // A polygon of one point has no area; a box of negative width neither.
+  WriteFile(dir / "g.txt", "1,2,3,4\n5,5,5,5,5,5\n");
+  message = DataErrorOf([&] { ReadVotGroundTruth(dir / "g.txt"); });
+  EXPECT_TRUE(Contains(message, "g.txt:2: a box needs a positive width and height")) << message;
+  WriteFile(dir / "g.txt", "1,2,-3,4\n");
+  message = DataErrorOf([&] { ReadVotGroundTruth(dir / "g.txt"); });
+  EXPECT_TRUE(Contains(message, "g.txt:1: a box needs a positive width and height")) << message;
+  // All zeros: the target is absent (long-term sets).
+  WriteFile(dir / "g.txt", "1,2,3,4\n0,0,0,0\n0,0,0,0\n");
+  const auto absent = ReadVotGroundTruth(dir / "g.txt");
+  ASSERT_EQ(absent.size(), 3u);
+  EXPECT_TRUE(absent[0].has_value());
+  EXPECT_FALSE(absent[1] || absent[2]);
 }
 
 TEST(VotFormatTest, WriteGroundTruthRoundTrips) {
