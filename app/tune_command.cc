@@ -33,6 +33,7 @@ struct TuneOptions {
   double min_gain = tracking::CoordinateSearchOptions().min_gain;
   int sequences = 0;
   int threads = 2;
+  int fit_recovery = 0;
   bool list = false;
 };
 
@@ -90,6 +91,7 @@ int Run(const TuneOptions& options) {
   job.max_sequences = options.sequences;
   job.num_threads = options.threads;
   job.out_dir = options.out;
+  job.fit_recovery_rounds = options.fit_recovery;
   // Names are checked here, with the registry's message, not as "invalid
   // options".
   for (const std::string& name : options.params) tracking::FindBaselineParameter(name);
@@ -195,6 +197,14 @@ void RegisterTuneCommand(CLI::App& app, Action& action) {
          options->threads,
          "Sequences tracked in parallel (0: one per core); each holds one tracker per "
          "value tried")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option(
+         "--fit-recovery",
+         options->fit_recovery,
+         "Before the search, fit the learned recovery test on the dataset in this many "
+         "rounds (each collects the candidates of the current values; the fit switches "
+         "learned_recovery on); 0: none")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_flag("--list-params",

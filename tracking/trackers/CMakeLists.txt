@@ -9,6 +9,7 @@ add_library(rgbd_tracking_trackers
   hog_features.cc
   opencv_trackers.cc
   point_cloud.cc
+  recovery_model.cc
   svm_detector.cc
   track_job.cc
   tracker.cc

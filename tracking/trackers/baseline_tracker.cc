@@ -53,6 +53,7 @@ bool BaselineOptions::Check() const {
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
          recovery_search_factor >= 1.0 && recovery_search_growth >= 0.0 &&
          max_recovery_search_factor >= recovery_search_factor &&
+         occluded_search_growth >= 0.0 && max_occluded_search_factor >= recovery_search_factor &&
          max_correction_aspect_change >= 1.0;
 }
 
@@ -116,6 +117,11 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   initialised_ = true;
 }
 
+// calibrate_extent: the share of the start box the tightened box must
+// keep, and the most it may grow past it.
+constexpr double kExtentCoverage = 0.9;
+constexpr double kExtentMaxGrowth = 1.2;
+
 void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& target) {
   target_area_ = box_.Area();
   state_ = BaselineState{};
@@ -138,6 +144,29 @@ void BaselineTracker::StartFrom(const RgbdFrame& frame, const DepthGaussian& tar
         min_agreement_,
         options_.min_agreement_share *
             DepthAgreement(frame.depth, box_, target, options_.depth.agree_sigmas));
+  }
+  if (options_.calibrate_extent && target.IsValid() && HasDepth(frame) &&
+      OcclusionLikelihood(frame.depth, box_, target, options_.depth.max_samples) <=
+          options_.occlusion_enter) {
+    // The depth spread the reported box keeps: the least multiple of the
+    // target's sigma whose tightening of the start box keeps most of it
+    // (a target deep in depth, an animal facing the camera, spans more
+    // than its nearest mode). Not for a target with a nearer surface over
+    // its box (O_i above occlusion_enter: a person mostly behind a cabinet,
+    // where a wider spread would take the cabinet), nor beyond the spread
+    // at which the tightened box outgrows the start box (it takes the
+    // background).
+    DepthModelOptions depth_options = options_.depth;
+    depth_options.min_agreement = min_agreement_;
+    for (double k : {1.0, 1.5, 2.0, 3.0, 4.0}) {
+      DepthGaussian extent = target;
+      extent.sigma_mm = k * target.sigma_mm;
+      const MaybeBox tight = TightenToDepth(frame.depth, box_, extent, depth_options,
+                                            options_.tighten_context, options_.tighten_min_fill);
+      if (tight && tight->Area() > kExtentMaxGrowth * box_.Area()) break;
+      extent_sigma_mm_ = extent.sigma_mm;
+      if (tight && IntersectionArea(*tight, box_) >= kExtentCoverage * box_.Area()) break;
+    }
   }
 }
 
@@ -202,6 +231,7 @@ TrackResult BaselineTracker::Update(const RgbdFrame& frame) {
                                 " differs in size or type from the first");
   }
   cv::Mat gray = Grey(frame.color);
+  recovery_candidates_.clear();
   TrackResult result =
       state_.occluded ? SearchWhileOccluded(frame, gray) : Track(frame, gray);
   previous_gray_ = std::move(gray);
@@ -392,6 +422,11 @@ bool BaselineTracker::DepthReadable(const RgbdFrame& frame, const Box& box) cons
          options_.min_valid_depth;
 }
 
+bool BaselineTracker::IsOccluderDepth(double depth_mm) const {
+  const DepthGaussian& o = state_.occluder;
+  return std::abs(depth_mm - o.mean_mm) < 2.5 * o.sigma_mm;
+}
+
 void BaselineTracker::EnterOcclusion(const RgbdFrame& frame, const Box& box) {
   state_.occluded = true;
   occluded_frames_ = 0;
@@ -427,7 +462,7 @@ std::vector<BaselineTracker::Candidate> BaselineTracker::SegmentationCandidates(
     for (int x = 0; x < w; ++x) {
       const double d = row[x * kStep];
       if (d <= 0.0 || std::abs(d - t.mean_mm) > reach) continue;
-      if (o.IsValid() && std::abs(d - o.mean_mm) <= 2.5 * o.sigma_mm) continue;
+      if (o.IsValid() && IsOccluderDepth(d)) continue;
       m[x] = 255;
     }
   }
@@ -464,9 +499,9 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
           options_.depth.learning_rate);
     }
   }
-  const double factor = std::min(options_.max_recovery_search_factor,
+  const double factor = std::min(options_.max_occluded_search_factor,
                                  options_.recovery_search_factor +
-                                     options_.recovery_search_growth * occluded_frames_);
+                                     options_.occluded_search_growth * occluded_frames_);
   const cv::Rect image(0, 0, width_, height_);
   cv::Rect region = ToRect(ScaledAboutCenter(box_, factor));
   if (state_.occluder_box) {
@@ -481,6 +516,7 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   for (const Detection& d : detector_.Detect(frame, region, {0.9, 1.0, 1.1})) {
     candidates.push_back({d.box, d.confidence, d.confidence});
   }
+  const size_t num_detections = candidates.size();
   if (depth && state_.target.IsValid()) {
     for (Candidate c : SegmentationCandidates(frame, region)) {
       c.detector = detector_.Confidence(detector_.Score(frame, c.box));
@@ -493,28 +529,21 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   // The recovery test of section 2.2.
   const Candidate* recovered = nullptr;
   DepthGaussian recovered_depth;
-  for (const Candidate& c : candidates) {
-    if (c.detector < options_.recover_min_confidence) continue;
-    // The candidate's own depth: the target may have moved in depth while
-    // hidden, but it is not the occluder.
+  double recovered_score = 0.0;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const Candidate& c = candidates[i];
     DepthGaussian own;
-    double visible = c.box.Area();
-    if (depth && state_.target.IsValid()) {
-      own = FitTargetDepth(frame.depth, c.box, options_.depth);
-      if (!own.IsValid() ||
-          std::abs(own.mean_mm - state_.target.mean_mm) > 0.35 * state_.target.mean_mm ||
-          (state_.occluder.IsValid() &&
-           std::abs(own.mean_mm - state_.occluder.mean_mm) < 2.5 * state_.occluder.sigma_mm)) {
-        continue;
-      }
-      visible = c.box.Area() * own.weight;
-    }
-    if (visible < options_.recover_min_area * target_area_) continue;
-    if (state_.occluder_box &&
-        IntersectionArea(c.box, *state_.occluder_box) >
-            options_.recover_max_occluder_overlap * c.box.Area()) {
+    const RecoveryEvidence e = Evidence(frame, c, i >= num_detections, &own);
+    recovery_candidates_.push_back({c.box, e});
+    if (options_.learned_recovery) {
+      const double p = options_.recovery_model.Probability(e);
+      if (p < options_.recover_min_probability || (recovered && p <= recovered_score)) continue;
+      recovered = &c;
+      recovered_depth = own;
+      recovered_score = p;
       continue;
     }
+    if (!PassesRecoveryTest(e)) continue;
     if (!recovered || c.detector > recovered->detector) {
       recovered = &c;
       recovered_depth = own;
@@ -540,6 +569,47 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
     state_.occlusion_likelihood = OcclusionLikelihood(frame.depth, box_, state_.target);
   }
   return Output(Reported(frame, box_), recovered->detector);
+}
+
+RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
+                                           const Candidate& c,
+                                           bool segmentation,
+                                           DepthGaussian* own) const {
+  RecoveryEvidence e;
+  e.detector = c.detector;
+  e.segmentation = segmentation;
+  const double size = std::sqrt(std::max(target_area_, 1.0));
+  e.distance = std::hypot(c.box.CenterX() - box_.CenterX(), c.box.CenterY() - box_.CenterY()) / size;
+  if (state_.occluder_box) {
+    e.occluder_overlap = IntersectionArea(c.box, *state_.occluder_box) / c.box.Area();
+  }
+  double visible = c.box.Area();
+  if (HasDepth(frame) && state_.target.IsValid()) {
+    *own = FitTargetDepth(frame.depth, c.box, options_.depth);
+    e.depth_valid = own->IsValid();
+    if (e.depth_valid) {
+      const DepthGaussian& t = state_.target;
+      e.target_z = std::abs(own->mean_mm - t.mean_mm) / t.sigma_mm;
+      e.depth_change = std::abs(own->mean_mm - t.mean_mm) / t.mean_mm;
+      e.at_occluder = state_.occluder.IsValid() && IsOccluderDepth(own->mean_mm);
+      if (state_.occluder.IsValid()) {
+        e.occluder_z = std::abs(own->mean_mm - state_.occluder.mean_mm) / state_.occluder.sigma_mm;
+      }
+      visible = c.box.Area() * own->weight;
+    }
+    e.checked_depth = true;
+  }
+  e.visible_share = visible / std::max(target_area_, 1.0);
+  return e;
+}
+
+bool BaselineTracker::PassesRecoveryTest(const RecoveryEvidence& e) const {
+  if (e.detector < options_.recover_min_confidence) return false;
+  // The candidate's own depth: the target may have moved in depth while
+  // hidden, but it is not the occluder.
+  if (e.checked_depth && (!e.depth_valid || e.depth_change > 0.35 || e.at_occluder)) return false;
+  if (e.visible_share < options_.recover_min_area) return false;
+  return e.occluder_overlap <= options_.recover_max_occluder_overlap;
 }
 
 MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {

@@ -8,6 +8,7 @@
 
 #include "tracking/trackers/depth_model.h"
 #include "tracking/trackers/flow_tracker.h"
+#include "tracking/trackers/recovery_model.h"
 #include "tracking/trackers/svm_detector.h"
 #include "tracking/trackers/tracker.h"
 
@@ -95,11 +96,10 @@ struct BaselineOptions {
   // Occlusion state: entered when O_i > occlusion_enter and c_d of the best
   // candidate < occlusion_max_confidence, or when no candidate agrees with
   // the target's depth.
-  // occlusion_enter: the tuner's pass over it (0.7 scored 66.7 % on the
-  // tune split's odd seeds against 65.3 at 0.35; 66.1 at 0.49, 64.7 at
-  // 0.55: noisy) ran with lost_confidence 0 and speed_search_margin 0.6,
-  // both set back under the 1-point rule, so it does not carry over; 0.35
-  // stays until a pass in this context.
+  // occlusion_enter: the tuner's pass in the current context (the tune
+  // split's odd seeds, with calibrate_extent) scored 67.7 % at 0.49
+  // against 66.7 at 0.35 (67.3 at 0.45, 64.9 at 0.55, 66.0 at 0.7, 65.6
+  // at 0.25): under the 1-point rule, 0.35 stays.
   double occlusion_enter = 0.35;
   double occlusion_max_confidence = 0.6;
   // Below this fused confidence (c / (1 + alpha)) the tracker outputs no
@@ -111,6 +111,9 @@ struct BaselineOptions {
   // Recovery: a candidate's area at least recover_min_area of the target's
   // area before the occlusion, at most recover_max_occluder_overlap of it
   // under the occluder's box, and c_d at least recover_min_confidence.
+  // recover_min_confidence: the tuner's pass (odd tune seeds) found 0.45
+  // best (66.7 %; 0.55 the same, 64.5 at 0.35, 60.2 at 0.225, 61.8 at
+  // 0.9): recovering on a weaker detection costs more than it finds.
   double recover_min_area = 0.25;
   double recover_max_occluder_overlap = 0.35;
   double recover_min_confidence = 0.45;
@@ -131,6 +134,20 @@ struct BaselineOptions {
   double recovery_search_factor = 3.0;
   double recovery_search_growth = 0.1;
   double max_recovery_search_factor = 8.0;
+  // The occluded search's own growth and largest size (the weak-detection
+  // search of Track keeps the two above): the recovery test is stricter
+  // than Track's choice, so the region may reach further, up to the whole
+  // image.
+  double occluded_search_growth = 0.1;
+  double max_occluded_search_factor = 8.0;
+  // With learned_recovery the recovery test is a logistic model of each
+  // candidate's evidence (recovery_model.h) instead of the recover_*
+  // thresholds: the candidate of highest probability recovers when it
+  // reaches recover_min_probability. `rgbdtrack tune --fit-recovery` fits
+  // the model on a tune split.
+  bool learned_recovery = false;
+  double recover_min_probability = 0.5;
+  RecoveryModel recovery_model;
   // The box reported is the minimal box around the pixels near the tracked
   // box (grown by tighten_context of its size) whose depth agrees with the
   // target, as the ground truth is the minimal box around the visible part;
@@ -139,6 +156,14 @@ struct BaselineOptions {
   bool adapt_box = false;
   double adapt_rate = 0.3;
   double tighten_context = 0.1;
+  // With calibrate_extent the depth spread the reported box keeps is
+  // measured on the start box (the least multiple of the target's sigma,
+  // up to 4, whose tightening keeps 90 % of it) instead of the target's
+  // sigma: a target deep in depth (an animal facing the camera) spans more
+  // than its nearest mode, and the ground truth boxes all of it. Chosen on
+  // the tune split: RGBDOcc 64.4 -> 66.7 % on its odd seeds, 66.5 -> 68.3
+  // on its even seeds.
+  bool calibrate_extent = true;
   // TightenToDepth's min_fill: a column (row) belongs to the target when it
   // holds this fraction of the fullest one's agreeing pixels. Low enough to
   // keep a person's arms and a carried bag (the ground truth boxes them);
@@ -206,6 +231,15 @@ class BaselineTracker : public Tracker {
   const BaselineOptions& Options() const { return options_; }
   const BaselineState& State() const { return state_; }
 
+  // The candidates the recovery test weighed on the last Update, when it
+  // ran in the occlusion state (empty otherwise): what the tuner fits the
+  // learned recovery test on.
+  struct RecoveryCandidate {
+    Box box;
+    RecoveryEvidence evidence;
+  };
+  const std::vector<RecoveryCandidate>& RecoveryCandidates() const { return recovery_candidates_; }
+
  private:
   struct Candidate {
     Box box;
@@ -215,7 +249,15 @@ class BaselineTracker : public Tracker {
 
   TrackResult Track(const RgbdFrame& frame, const cv::Mat& gray);
   TrackResult SearchWhileOccluded(const RgbdFrame& frame, const cv::Mat& gray);
+  RecoveryEvidence Evidence(const RgbdFrame& frame, const Candidate& c, bool segmentation,
+                            DepthGaussian* own) const;
+  bool PassesRecoveryTest(const RecoveryEvidence& e) const;
   void EnterOcclusion(const RgbdFrame& frame, const Box& box);
+  // A depth within 2.5 of the occluder's sigmas of its mean (state_.occluder
+  // must be valid). Comparing the target's and the occluder's Gaussians
+  // instead (the nearer in sigmas wins) lost 0.7 points on the tune split's
+  // odd seeds, twice.
+  bool IsOccluderDepth(double depth_mm) const;
   // Whether the depth of `box` says something (see min_valid_depth).
   bool DepthReadable(const RgbdFrame& frame, const Box& box) const;
   // Init() and Correct(): tracking starts from box_ and `target` (the
@@ -252,7 +294,8 @@ class BaselineTracker : public Tracker {
   double min_agreement_ = 0.0;  // set by StartFrom; see BaselineOptions::min_agreement_share
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
-  cv::Point2d velocity_;     // of box_'s centre, px per frame
+  cv::Point2d velocity_;           // of box_'s centre, px per frame
+  std::vector<RecoveryCandidate> recovery_candidates_;
   // The sensor barely reads the target (see min_valid_depth): no depth
   // HOG, no occlusion state.
   bool sparse_depth_ = false;

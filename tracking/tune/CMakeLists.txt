@@ -3,6 +3,7 @@
 add_library(rgbd_tracking_tune
   config_evaluation.cc
   coordinate_search.cc
+  recovery_fit.cc
   tune_job.cc
 )
 target_link_libraries(rgbd_tracking_tune

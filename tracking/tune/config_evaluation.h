@@ -51,6 +51,8 @@ class ConfigEvaluator {
 
   const std::vector<DatasetSequence>& Sequences() const { return sequences_; }
   const ConfigEvaluationOptions& Options() const { return options_; }
+  // The ground truth of Sequences()[s], one entry per frame.
+  const std::vector<MaybeBox>& Truth(int s) const { return truth_[s]; }
 
   // Every configuration over every sequence. The result does not depend on
   // num_threads (each sequence's counts are stored at its index and pooled

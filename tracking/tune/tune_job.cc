@@ -25,7 +25,7 @@ std::string Points(double fraction, int decimals) {
 
 bool TuneJobOptions::Check() const {
   return !dataset_dir.empty() && IsBaselineVariant(variant) && search.Check() &&
-         max_sequences >= 0 && num_threads >= 0;
+         max_sequences >= 0 && num_threads >= 0 && fit_recovery_rounds >= 0;
 }
 
 TuneJob::TuneJob(TuneJobOptions options) : options_(std::move(options)) {}
@@ -77,6 +77,28 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
   }
 
   const auto begin = std::chrono::steady_clock::now();
+  TuneReport report;
+  std::vector<RecoverySample> samples;
+  for (int r = 0; r < options_.fit_recovery_rounds; ++r) {
+    const auto fit_progress = [&](double fraction) {
+      if (!progress) return true;
+      TuneProgress p;
+      p.fraction = 0.0;
+      p.round = r + 1;
+      p.rounds = options_.fit_recovery_rounds;
+      p.step = 1;
+      p.steps = 1;
+      p.parameter = "recovery fit (" + Points(fraction, 0) + " %)";
+      return progress(p);
+    };
+    std::optional<std::vector<RecoverySample>> more =
+        CollectRecoverySamples(evaluator, start, {}, fit_progress);
+    if (!more) return std::nullopt;
+    samples.insert(samples.end(), more->begin(), more->end());
+    report.recovery_fits.push_back(FitRecoveryModel(samples));
+    start.recovery_model = report.recovery_fits.back().model;
+    start.learned_recovery = true;
+  }
   std::optional<CoordinateSearchResult> search = CoordinateSearch(
       start,
       options_.search,
@@ -90,7 +112,6 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
         }
       });
   if (!search) return std::nullopt;
-  TuneReport report;
   report.variant = variant;
   report.num_sequences = static_cast<int>(evaluator.Sequences().size());
   report.search = std::move(*search);
@@ -129,6 +150,12 @@ std::string FormatTuneSummary(const TuneReport& report) {
       << Points(search.start_score.auc, 2) << " -> " << Points(search.best_score.auc, 2)
       << "), " << search.passes << " passes, " << search.rounds_run << " round(s), "
       << std::fixed << std::setprecision(1) << report.seconds << " s\n";
+  for (size_t r = 0; r < report.recovery_fits.size(); ++r) {
+    const RecoveryFit& fit = report.recovery_fits[r];
+    out << "  recovery fit " << r + 1 << ": " << fit.positives << " positives of " << fit.samples
+        << " candidates, log loss " << std::fixed << std::setprecision(3) << fit.log_loss
+        << ", " << fit.iterations << " Newton steps\n";
+  }
   if (search.changes.empty())
     out << "no change beat the current values by the minimum gain\n";
   for (const TuneChange& change : search.changes) {

@@ -8,6 +8,7 @@
 #include "tracking/trackers/baseline_params.h"
 #include "tracking/tune/config_evaluation.h"
 #include "tracking/tune/coordinate_search.h"
+#include "tracking/tune/recovery_fit.h"
 
 namespace rgbd::tracking {
 
@@ -27,6 +28,11 @@ struct TuneJobOptions {
   // The first N sequences; 0: all.
   int max_sequences = 0;
   int num_threads = 2;
+  // Before the search: this many rounds of fitting the learned recovery
+  // test (recovery_fit.h), each collecting the candidates of the current
+  // values over the dataset, fitting on all rounds' samples, and switching
+  // the test on with the fitted model; 0: none.
+  int fit_recovery_rounds = 0;
   // OUT/params.json at the end and OUT/tune_log.tsv after every pass of
   // the search (a stopped search keeps its log); empty: nothing written.
   std::filesystem::path out_dir;
@@ -37,8 +43,9 @@ struct TuneJobOptions {
 struct TuneReport {
   std::string variant;
   int num_sequences = 0;
+  std::vector<RecoveryFit> recovery_fits;  // one per fitting round
   CoordinateSearchResult search;
-  double seconds = 0.0;  // wall time of the search
+  double seconds = 0.0;  // wall time of the fits and the search
 };
 
 class TuneJob {

@@ -8,6 +8,7 @@ foreach(name
     hog_features
     opencv_trackers
     point_cloud
+    recovery_model
     svm_detector
     track_job
     tracker

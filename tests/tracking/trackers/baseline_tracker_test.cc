@@ -322,6 +322,49 @@ TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
   }
 }
 
+// A target deep in depth (an animal facing the camera: its body at 2 m,
+// its legs, the lower 30 % of the box, receding to 2.4 m) in front of a
+// wall at 4 m. The target's Gaussian fits the body, so tightening to it
+// cuts the legs off the reported box; calibrate_extent measures on the
+// start box how much depth spread keeps it whole.
+TEST(BaselineTrackerTest, CalibratedExtentKeepsADeepTargetWhole) {
+  const cv::Mat background = test::SmoothTexture(320, 240, 7, 60, 120);
+  const cv::Mat texture = test::SmoothTexture(40, 120, 11, 0, 255);
+  const Box target{140, 60, 40, 120};
+  RgbdFrame frame;
+  frame.color = background.clone();
+  texture.copyTo(frame.color(cv::Rect(140, 60, 40, 120)));
+  frame.depth = cv::Mat(240, 320, CV_16UC1, cv::Scalar(4000));
+  for (int y = 60; y < 180; ++y) {
+    const double legs = std::max(0.0, (y - 60 - 0.7 * 120) / (0.3 * 120));
+    frame.depth(cv::Rect(140, y, 40, 1)).setTo(cv::Scalar(2000 + 400 * legs));
+  }
+  for (const bool calibrate : {false, true}) {
+    for (const char* variant : {"rgb", "rgbdocc"}) {
+      BaselineOptions options = BaselineVariant(variant);
+      options.calibrate_extent = calibrate;
+      BaselineTracker tracker(options, variant);
+      tracker.Init(frame, target);
+      double height = 0.0, iou = 0.0;
+      for (int i = 1; i <= 5; ++i) {
+        frame.index = i;
+        const TrackResult r = tracker.Update(frame);
+        ASSERT_TRUE(r.box.has_value()) << variant << " frame " << i;
+        height = r.box->h;
+        iou = Iou(*r.box, target);
+      }
+      std::printf("%s calibrate_extent %d: reported height %.0f of 120, IoU %.2f\n", variant,
+                  calibrate, height, iou);
+      if (calibrate) {
+        EXPECT_GE(height, 0.88 * target.h) << variant;
+        EXPECT_GE(iou, 0.85) << variant;
+      } else {
+        EXPECT_LE(height, 0.82 * target.h) << variant;
+      }
+    }
+  }
+}
+
 // Replay: each variant started from shifted boxes on an unoccluded clip
 // stays on the target.
 TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {

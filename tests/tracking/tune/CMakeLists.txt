@@ -2,6 +2,7 @@
 foreach(name
     config_evaluation
     coordinate_search
+    recovery_fit
     tune_job
   )
   rgbd_test(NAME tracking_tune_${name}_test SOURCES ${name}_test.cc
