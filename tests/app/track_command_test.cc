@@ -14,6 +14,7 @@
 
 #include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
+#include "tests/tracking/synth/synth_fixtures.h"
 #include "tracking/io/dataset.h"
 #include "tracking/io/ptb_format.h"
 #include "tracking/synth/synth_scene.h"
@@ -49,15 +50,10 @@ class TrackCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir("rgbdtrack_track_cli");
-    std::vector<tracking::ManifestEntry> manifest;
-    for (const char* name : {"a", "b"}) {
-      tracking::SynthSpec spec = tracking::SynthSpec().WithImageSize(320, 240);
-      spec.name = name;
-      spec.num_frames = kFrames;
-      ASSERT_TRUE(tracking::WriteSynthSequence(spec, Dataset() / name));
-      manifest.push_back({name, {"human"}});
-    }
-    tracking::WriteManifest(Dataset() / "manifest.json", manifest);
+    // Both with the default seed.
+    const uint64_t seed = tracking::SynthSpec().seed;
+    ASSERT_TRUE(tracking::testing::WriteTinyDataset(Dataset(), {{"a", seed}, {"b", seed}}, 320,
+                                                    240, kFrames, /*textured_target=*/false));
   }
   static void TearDownTestSuite() {
     delete dir_;

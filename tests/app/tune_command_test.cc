@@ -8,6 +8,7 @@
 
 #include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
+#include "tests/tracking/synth/synth_fixtures.h"
 #include "tracking/core/text_io.h"
 #include "tracking/io/dataset.h"
 #include "tracking/io/ptb_format.h"
@@ -28,18 +29,8 @@ class TuneCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new test::TempDir("rgbdtrack_tune_cli");
-    std::vector<tracking::ManifestEntry> manifest;
-    for (const auto& [name, seed] : {std::pair<const char*, uint64_t>{"a", 1},
-                                     std::pair<const char*, uint64_t>{"b", 2}}) {
-      tracking::SynthSpec spec = tracking::SynthSpec().WithImageSize(160, 120);
-      spec.name = name;
-      spec.seed = seed;
-      spec.num_frames = kFrames;
-      spec.textured_target = true;
-      ASSERT_TRUE(tracking::WriteSynthSequence(spec, Dataset() / name));
-      manifest.push_back({name, {"human"}});
-    }
-    tracking::WriteManifest(Dataset() / "manifest.json", manifest);
+    ASSERT_TRUE(tracking::testing::WriteTinyDataset(Dataset(), {{"a", 1}, {"b", 2}}, 160, 120,
+                                                    kFrames, /*textured_target=*/true));
   }
   static void TearDownTestSuite() {
     delete dir_;

@@ -2,15 +2,19 @@
 
 // Fixtures shared by the tests of tracking/synth: a small Kinect-like
 // camera looking along +y, a grey wall, a person walking behind a cabinet,
-// and exact image comparison.
+// and exact image comparison; and a tiny dataset folder for the batch
+// commands' tests.
 
 #include <cstdint>
+#include <filesystem>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
 #include "tracking/core/camera.h"
+#include "tracking/io/dataset.h"
 #include "tracking/synth/synth_render.h"
 #include "tracking/synth/synth_scene.h"
 
@@ -66,6 +70,36 @@ inline SynthSpec WalkBehind(SynthOcclusion occlusion, int frames = 60) {
   s.occlusion_frames = 10;
   s.clutter = 6;
   return s.WithImageSize(160, 120);
+}
+
+// One sequence of WriteTinyDataset: its folder name and the scene's seed.
+struct TinySequence {
+  const char* name;
+  uint64_t seed;
+};
+
+// dir/<name>/ for each sequence — the default scene (a person walking
+// across the room) at width x height for `frames` frames — and
+// dir/manifest.json naming them "human"; false when a sequence cannot be
+// written.
+inline bool WriteTinyDataset(const std::filesystem::path& dir,
+                             const std::vector<TinySequence>& sequences,
+                             int width,
+                             int height,
+                             int frames,
+                             bool textured_target) {
+  std::vector<ManifestEntry> manifest;
+  for (const TinySequence& sequence : sequences) {
+    SynthSpec spec = SynthSpec().WithImageSize(width, height);
+    spec.name = sequence.name;
+    spec.seed = sequence.seed;
+    spec.num_frames = frames;
+    spec.textured_target = textured_target;
+    if (!WriteSynthSequence(spec, dir / sequence.name)) return false;
+    manifest.push_back({sequence.name, {"human"}});
+  }
+  WriteManifest(dir / "manifest.json", manifest);
+  return true;
 }
 
 inline bool SameImage(const cv::Mat& a, const cv::Mat& b) {

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "tests/test_support.h"
+#include "tests/tracking/synth/synth_fixtures.h"
 #include "tracking/core/data_error.h"
 #include "tracking/io/dataset.h"
 #include "tracking/io/ptb_format.h"
@@ -32,18 +33,8 @@ class TrackJobTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new test::TempDir("rgbdtrack_track_job");
     dataset_ = dir_->path() / "dataset";
-    std::vector<ManifestEntry> manifest;
-    for (const auto& [name, seed] : {std::pair<const char*, uint64_t>{"walk", 1},
-                                     std::pair<const char*, uint64_t>{"walk2", 2}}) {
-      SynthSpec spec = SynthSpec().WithImageSize(320, 240);
-      spec.name = name;
-      spec.seed = seed;
-      spec.num_frames = kFrames;
-      spec.textured_target = true;
-      ASSERT_TRUE(WriteSynthSequence(spec, dataset_ / name));
-      manifest.push_back({name, {"human"}});
-    }
-    WriteManifest(dataset_ / "manifest.json", manifest);
+    ASSERT_TRUE(testing::WriteTinyDataset(dataset_, {{"walk", 1}, {"walk2", 2}}, 320, 240,
+                                          kFrames, /*textured_target=*/true));
   }
   static void TearDownTestSuite() {
     delete dir_;
