@@ -59,6 +59,7 @@ struct ParsedJournal {
   std::vector<std::vector<FrameState>> entries;
   int64_t last_sequence = 0;
   std::size_t committed_bytes = 0;  // up to the end of the last complete entry
+  int damaged_line = 0;             // the first damaged line before the end; 0: none
   std::vector<std::string> warnings;
 };
 
@@ -181,9 +182,19 @@ ParsedJournal ParseJournal(const std::string& text, const std::filesystem::path&
         parser.parsed().committed_bytes = newline + 1;
       }
     } catch (const DataError& error) {
-      if (!last) throw;
-      parser.parsed().warnings.push_back(error.what() +
-                                         std::string("; last line dropped"));
+      if (last) {
+        parser.parsed().warnings.push_back(error.what() + std::string("; last line dropped"));
+      } else if (parser.parsed().length < 0) {
+        throw;  // no header: nothing to trust
+      } else {
+        // The longest valid prefix: every complete entry before the damage.
+        parser.parsed().damaged_line = number;
+        parser.parsed().warnings.push_back(
+            error.what() + std::string("; the replay stops there (") +
+            std::to_string(parser.parsed().entries.size()) +
+            " complete change(s) before it are recovered, the lines from it on are not)");
+        return std::move(parser.parsed());
+      }
     }
     begin = newline + 1;
   }
@@ -243,6 +254,20 @@ Journal::Journal(const std::filesystem::path& annotation_file, int length)
                         " frames, not " + std::to_string(length));
   }
   last_sequence_ = parsed.last_sequence;
+  if (parsed.damaged_line > 0) {
+    // The damaged journal is kept whole beside it before the damage is cut
+    // off, so that appends follow the recovered changes.
+    std::filesystem::path copy = path_;
+    copy += ".damaged";
+    for (int n = 2; std::filesystem::exists(copy); ++n) {
+      copy = path_;
+      copy += ".damaged." + std::to_string(n);
+    }
+    tracking::WriteFileAtomically(copy, text);
+    tracking::LogWarning(path_.string() + ": damaged at line " +
+                         std::to_string(parsed.damaged_line) + "; kept whole as " +
+                         copy.string() + ", continued after the changes before the damage");
+  }
   std::error_code ec;
   if (parsed.entries.empty()) {
     std::filesystem::remove(path_, ec);
@@ -251,7 +276,7 @@ Journal::Journal(const std::filesystem::path& annotation_file, int length)
   }
   if (ec)
     throw DataError(path_.string(),
-                    "cannot cut off the incomplete last change: " + ec.message());
+                    "cannot cut off the incomplete or damaged end: " + ec.message());
 }
 
 Journal::~Journal() {

@@ -50,9 +50,11 @@ class Journal {
   // The journal of `annotation_file`, for a track of `length` frames. A
   // journal already there (left by a crash, after Recover read it) is kept
   // and appended to; an incomplete last entry in it is cut off first (one
-  // with no complete entry is removed). The file is created by the first
-  // Append. Throws tracking::DataError when the
-  // journal there is damaged or is for another length.
+  // with no complete entry is removed), and so is everything from a
+  // damaged line on, after a copy of the whole journal is written beside it
+  // (`<journal>.damaged`, `.damaged.2`, ...). The file is created by the
+  // first Append. Throws tracking::DataError when the journal there has a
+  // damaged header or is for another length.
   Journal(const std::filesystem::path& annotation_file, int length);
   ~Journal();
   Journal(const Journal&) = delete;
@@ -107,10 +109,13 @@ struct Recovery {
 // Replays the journal of `annotation_file` over the last saved annotation
 // (over an empty track of the journal's length when the file was never
 // saved). A torn last line or an entry without its closing line (killed
-// mid-write) is dropped with a warning (logged and returned); a damaged line
-// before the end throws tracking::DataError naming the journal and the line.
-// Throws DataError too when neither file exists, or when the journal is for
-// another length than the saved file.
+// mid-write) is dropped with a warning (logged and returned). A damaged
+// line before the end stops the replay there: the longest valid prefix
+// (every complete entry before it) is recovered, with a warning naming the
+// journal and the line; Recover changes no file (the session's Journal
+// keeps the damaged one aside). Throws tracking::DataError naming the
+// journal and the line for a damaged header, and when neither file exists
+// or the journal is for another length than the saved file.
 Recovery Recover(const std::filesystem::path& annotation_file);
 
 }  // namespace rgbd::annotation

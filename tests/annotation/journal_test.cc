@@ -228,35 +228,96 @@ TEST(JournalTest, AnEntryWithoutItsClosingLineIsDropped) {
   EXPECT_EQ(recovery.warnings.size(), 1u);
 }
 
-TEST(JournalTest, ADamagedLineBeforeTheEndIsADataErrorNamingFileAndLine) {
+// Damage before the end (a flipped byte, a lost entry, a blank line): the
+// replay keeps every complete change before the damaged line and warns,
+// naming the journal and the line. Only a damaged header is an error.
+TEST(JournalTest, ADamagedLineBeforeTheEndRecoversEveryChangeBeforeIt) {
   Fixture f;
   {
     AnnotationSession session = f.Open();
     for (int i = 0; i < 3; ++i) session.SetFrame(i, Manual(10 + i));
   }
+  // Line 1 the header, then one "set" and one "end" line per change.
   const std::vector<std::string> good = Lines(f.JournalText());
-  auto expect_error_at =
-      [&](std::vector<std::string> lines, int line, const char* words) {
-        test::WriteFile(f.journal, Join(lines));
-        try {
-          Recover(f.file);
-          ADD_FAILURE() << "no DataError for line " << line;
-        } catch (const DataError& error) {
-          EXPECT_EQ(error.file(), f.journal.string());
-          EXPECT_EQ(error.line(), line);
-          EXPECT_NE(error.message().find(words), std::string::npos) << error.what();
-        }
-      };
+  ASSERT_EQ(good.size(), 7u);
+  auto expect_prefix = [&](std::vector<std::string> lines, int line, const char* words,
+                           int entries) {
+    test::WriteFile(f.journal, Join(lines));
+    const Recovery recovery = Recover(f.file);
+    EXPECT_EQ(recovery.entries_replayed, entries) << words;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(recovery.track.At(i).IsAnnotated(), i < entries) << words << " frame " << i;
+    }
+    ASSERT_EQ(recovery.warnings.size(), 1u) << words;
+    const std::string& warning = recovery.warnings[0];
+    EXPECT_NE(warning.find(f.journal.string() + ":" + std::to_string(line) + ":"),
+              std::string::npos)
+        << warning;
+    EXPECT_NE(warning.find(words), std::string::npos) << warning;
+    EXPECT_NE(warning.find("the replay stops there"), std::string::npos) << warning;
+    EXPECT_EQ(test::ReadFile(f.journal), Join(lines));  // Recover changes nothing
+  };
   std::vector<std::string> flipped = good;
-  flipped[3][flipped[3].find("box=11") + 4] =
-      '7';  // x 11 -> 71, checksum no longer matches
-  expect_error_at(flipped, 4, "checksum");
+  flipped[3][flipped[3].find("box=11") + 4] = '7';  // x 11 -> 71: checksum mismatch
+  expect_prefix(flipped, 4, "checksum", 1);
   std::vector<std::string> dropped = good;
-  dropped.erase(dropped.begin() + 3, dropped.begin() + 5);  // the whole second entry
-  expect_error_at(dropped, 4, "out of order");
+  dropped.erase(dropped.begin() + 3, dropped.begin() + 5);  // the whole second change
+  expect_prefix(dropped, 4, "out of order", 1);
   std::vector<std::string> blank = good;
-  blank[2] = "";
-  expect_error_at(blank, 3, "checksum");
+  blank[2] = "";  // the first change's "end"
+  expect_prefix(blank, 3, "checksum", 0);
+
+  std::vector<std::string> header = good;
+  header[0][header[0].find("length=") + 7] = '7';
+  test::WriteFile(f.journal, Join(header));
+  try {
+    Recover(f.file);
+    ADD_FAILURE() << "no DataError for a damaged header";
+  } catch (const DataError& error) {
+    EXPECT_EQ(error.file(), f.journal.string());
+    EXPECT_EQ(error.line(), 1);
+  }
+}
+
+// A session opened on a journal damaged at its fourth line: the change
+// before it is recovered, the whole journal is kept beside it, and new
+// edits follow the recovered change, so that a second crash loses nothing.
+TEST(JournalTest, ASessionContinuesAfterTheDamageAndKeepsTheDamagedJournal) {
+  Fixture f;
+  {
+    AnnotationSession session = f.Open();
+    for (int i = 0; i < 3; ++i) session.SetFrame(i, Manual(10 + i));
+  }
+  std::vector<std::string> lines = Lines(f.JournalText());
+  lines[3][lines[3].find("box=11") + 4] = '7';
+  const std::string damaged = Join(lines);
+  test::WriteFile(f.journal, damaged);
+  test::WarningCapture warnings;
+  {
+    AnnotationSession session = f.Open();
+    EXPECT_TRUE(session.At(0).IsAnnotated());
+    EXPECT_FALSE(session.At(1).IsAnnotated());
+    const std::filesystem::path copy = f.dir / "seq.rgbdann.journal.damaged";
+    ASSERT_TRUE(std::filesystem::exists(copy));
+    EXPECT_EQ(test::ReadFile(copy), damaged);
+    session.SetFrame(5, Manual(50));
+    // The crash: the session ends without saving.
+  }
+  bool named = false;
+  for (const std::string& w : warnings.Warnings()) {
+    named = named || w.find("damaged at line 4; kept whole as") != std::string::npos;
+  }
+  EXPECT_TRUE(named);
+  const Recovery again = Recover(f.file);
+  EXPECT_TRUE(again.warnings.empty());
+  EXPECT_EQ(again.entries_replayed, 2);
+  EXPECT_TRUE(again.track.At(0).IsAnnotated());
+  EXPECT_FALSE(again.track.At(1).IsAnnotated());
+  EXPECT_TRUE(again.track.At(5).IsAnnotated());
+  // A second damaged journal gets its own copy.
+  test::WriteFile(f.journal, damaged);
+  { AnnotationSession session = f.Open(); }
+  EXPECT_TRUE(std::filesystem::exists(f.dir / "seq.rgbdann.journal.damaged.2"));
 }
 
 TEST(JournalTest, ADamagedJournalCanBeSetAsideAndTheSavedFileOpened) {
@@ -271,7 +332,7 @@ TEST(JournalTest, ADamagedJournalCanBeSetAsideAndTheSavedFileOpened) {
   std::string text = f.JournalText();
   text[text.find("box=2") + 4] = '9';
   test::WriteFile(f.journal, text);
-  EXPECT_THROW(AnnotationSession::Open(f.file, 4), DataError);
+  EXPECT_EQ(Recover(f.file).entries_replayed, 0);  // damaged in its first change
   const auto aside = SetJournalAside(f.file);
   ASSERT_TRUE(aside.has_value());
   EXPECT_EQ(aside->filename(), "seq.rgbdann.journal.set-aside");
