@@ -75,16 +75,20 @@ AnnotationController::TrackerFactory AnnotationController::Factory() const {
 bool AnnotationController::AskToRecover(const annotation::Recovery& recovery) const {
   if (recovery_prompt_) return recovery_prompt_(recovery);
   if (NonInteractive()) return true;
-  const auto answer = QMessageBox::question(
-      nullptr,
-      tr("Recover unsaved annotation"),
+  QString text =
       tr("The annotation of this sequence has %1 unsaved change(s) from a session that "
          "ended without saving. Recover them?\n\nNo keeps them aside in a file and "
-         "starts "
-         "from the last save.")
-          .arg(recovery.entries_replayed),
-      QMessageBox::Yes | QMessageBox::No,
-      QMessageBox::Yes);
+         "starts from the last save.")
+          .arg(recovery.entries_replayed);
+  // A damaged or torn journal: say what is not recovered.
+  for (const std::string& warning : recovery.warnings) {
+    text += "\n\n" + QString::fromStdString(warning);
+  }
+  const auto answer = QMessageBox::question(nullptr,
+                                            tr("Recover unsaved annotation"),
+                                            text,
+                                            QMessageBox::Yes | QMessageBox::No,
+                                            QMessageBox::Yes);
   return answer == QMessageBox::Yes;
 }
 
