@@ -221,6 +221,19 @@ off_t FileSize(int fd) {
   return ::fstat(fd, &st) == 0 ? st.st_size : -1;
 }
 
+// `file` + `suffix`, or + suffix + ".2", ".3", ... when taken: a name for
+// a journal kept aside that overwrites nothing.
+std::filesystem::path FreeSiblingName(const std::filesystem::path& file,
+                                      const std::string& suffix) {
+  std::filesystem::path name = file;
+  name += suffix;
+  for (int n = 2; std::filesystem::exists(name); ++n) {
+    name = file;
+    name += suffix + "." + std::to_string(n);
+  }
+  return name;
+}
+
 }  // namespace
 
 const char* ToToken(ChangeKind kind) {
@@ -257,12 +270,7 @@ Journal::Journal(const std::filesystem::path& annotation_file, int length)
   if (parsed.damaged_line > 0) {
     // The damaged journal is kept whole beside it before the damage is cut
     // off, so that appends follow the recovered changes.
-    std::filesystem::path copy = path_;
-    copy += ".damaged";
-    for (int n = 2; std::filesystem::exists(copy); ++n) {
-      copy = path_;
-      copy += ".damaged." + std::to_string(n);
-    }
+    const std::filesystem::path copy = FreeSiblingName(path_, ".damaged");
     tracking::WriteFileAtomically(copy, text);
     tracking::LogWarning(path_.string() + ": damaged at line " +
                          std::to_string(parsed.damaged_line) + "; kept whole as " +
@@ -348,12 +356,7 @@ std::optional<std::filesystem::path> SetJournalAside(
     const std::filesystem::path& annotation_file) {
   const std::filesystem::path journal = Journal::PathFor(annotation_file);
   if (!tracking::IsFile(journal)) return std::nullopt;
-  std::filesystem::path aside = journal;
-  aside += ".set-aside";
-  for (int n = 2; std::filesystem::exists(aside); ++n) {
-    aside = journal;
-    aside += ".set-aside." + std::to_string(n);
-  }
+  const std::filesystem::path aside = FreeSiblingName(journal, ".set-aside");
   std::error_code ec;
   std::filesystem::rename(journal, aside, ec);
   if (ec) throw DataError(journal.string(), "cannot rename the journal: " + ec.message());

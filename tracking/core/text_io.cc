@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "tracking/core/data_error.h"
+#include "tracking/core/logging.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -290,6 +291,16 @@ MaybeBox BoxFromXywh(const double* xywh, const std::filesystem::path& file, int 
     }
   }
   return Box{xywh[0], xywh[1], xywh[2], xywh[3]};
+}
+
+bool IsZeroBoxRow(const double* four, const std::filesystem::path& file, int line,
+                  int* zero_rows) {
+  if (four[0] != 0.0 || four[1] != 0.0 || four[2] != 0.0 || four[3] != 0.0) return false;
+  if ((*zero_rows)++ == 0) {
+    LogWarning(file.string() + ":" + std::to_string(line) +
+               ": an all-zero box is read as no box (and so on every such line)");
+  }
+  return true;
 }
 
 std::string FormatNumber(double value) {

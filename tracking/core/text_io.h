@@ -64,6 +64,13 @@ inline constexpr double kMaxBoxCoordinate = 1e5;
 // not positive, or when a coordinate's magnitude exceeds kMaxBoxCoordinate.
 MaybeBox BoxFromXywh(const double* xywh, const std::filesystem::path& file, int line);
 
+// Whether a box row's four numbers are all zero, which some trackers and
+// some VOT long-term sets write for "no box"; the first such row of a file
+// (counted in *zero_rows, 0 at the file's start) logs a warning naming the
+// file and line.
+bool IsZeroBoxRow(const double* four, const std::filesystem::path& file, int line,
+                  int* zero_rows);
+
 // A number for a text file: integers without a decimal point, "NaN" for NaN,
 // otherwise the shortest text that reads back as the same double.
 std::string FormatNumber(double value);

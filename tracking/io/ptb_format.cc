@@ -283,12 +283,7 @@ std::vector<TrackResult> ReadPtbResults(const std::filesystem::path& file) {
         continue;
       }
     }
-    if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0) {
-      // Some trackers write zeros for "no box".
-      if (zero_rows++ == 0) {
-        LogWarning(file.string() + ":" + std::to_string(line) +
-                   ": an all-zero box is read as no box (and so on every such line)");
-      }
+    if (IsZeroBoxRow(v.data(), file, line, &zero_rows)) {
       results.push_back(result);
       continue;
     }

@@ -232,13 +232,8 @@ std::vector<MaybeBox> ReadVotGroundTruth(const std::filesystem::path& file) {
                                                  4,
                                                  std::numeric_limits<std::size_t>::max(),
                                                  {"x", "y", "w", "h"});
-    if (v.size() == 4 && v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0) {
-      // The long-term sets' "target absent" in some versions.
-      if (zero_rows++ == 0) {
-        LogWarning(file.string() + ":" + std::to_string(line) +
-                   ": an all-zero box is read as no target (and so on every such line)");
-      }
-      boxes.push_back(std::nullopt);
+    if (v.size() == 4 && IsZeroBoxRow(v.data(), file, line, &zero_rows)) {
+      boxes.push_back(std::nullopt);  // the long-term sets' "target absent"
     } else if (v.size() == 4) {
       boxes.push_back(BoxFromXywh(v.data(), file, line));
     } else if (v.size() >= 6 && v.size() % 2 == 0) {

@@ -532,9 +532,14 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   double recovered_score = 0.0;
   for (size_t i = 0; i < candidates.size(); ++i) {
     const Candidate& c = candidates[i];
+    // The hand-set test rejects a weak detection before its depth is fitted.
+    if (!options_.learned_recovery && !record_recovery_candidates_ &&
+        c.detector < options_.recover_min_confidence) {
+      continue;
+    }
     DepthGaussian own;
     const RecoveryEvidence e = Evidence(frame, c, i >= num_detections, &own);
-    recovery_candidates_.push_back({c.box, e});
+    if (record_recovery_candidates_) recovery_candidates_.push_back({c.box, e});
     if (options_.learned_recovery) {
       const double p = options_.recovery_model.Probability(e);
       if (p < options_.recover_min_probability || (recovered && p <= recovered_score)) continue;
@@ -578,8 +583,9 @@ RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
   RecoveryEvidence e;
   e.detector = c.detector;
   e.segmentation = segmentation;
-  const double size = std::sqrt(std::max(target_area_, 1.0));
-  e.distance = std::hypot(c.box.CenterX() - box_.CenterX(), c.box.CenterY() - box_.CenterY()) / size;
+  const double target_area = std::max(target_area_, 1.0);
+  e.distance = std::hypot(c.box.CenterX() - box_.CenterX(), c.box.CenterY() - box_.CenterY()) /
+               std::sqrt(target_area);
   if (state_.occluder_box) {
     e.occluder_overlap = IntersectionArea(c.box, *state_.occluder_box) / c.box.Area();
   }
@@ -599,7 +605,7 @@ RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
     }
     e.checked_depth = true;
   }
-  e.visible_share = visible / std::max(target_area_, 1.0);
+  e.visible_share = visible / target_area;
   return e;
 }
 

@@ -231,13 +231,16 @@ class BaselineTracker : public Tracker {
   const BaselineOptions& Options() const { return options_; }
   const BaselineState& State() const { return state_; }
 
-  // The candidates the recovery test weighed on the last Update, when it
-  // ran in the occlusion state (empty otherwise): what the tuner fits the
-  // learned recovery test on.
+  // With recording on, the candidates the recovery test weighed on the
+  // last Update when it ran in the occlusion state (empty otherwise), each
+  // with all its evidence: what the tuner fits the learned recovery test
+  // on. Off (the default), the hand-set test skips the depth fit of a
+  // candidate its c_d already rejects, and nothing is kept.
   struct RecoveryCandidate {
     Box box;
     RecoveryEvidence evidence;
   };
+  void RecordRecoveryCandidates(bool on) { record_recovery_candidates_ = on; }
   const std::vector<RecoveryCandidate>& RecoveryCandidates() const { return recovery_candidates_; }
 
  private:
@@ -295,6 +298,7 @@ class BaselineTracker : public Tracker {
   int weak_frames_ = 0;      // consecutive frames of a weak best detection
   double depth_velocity_mm_ = 0.0;  // of the target's mean, per frame
   cv::Point2d velocity_;           // of box_'s centre, px per frame
+  bool record_recovery_candidates_ = false;
   std::vector<RecoveryCandidate> recovery_candidates_;
   // The sensor barely reads the target (see min_valid_depth): no depth
   // HOG, no occlusion state.

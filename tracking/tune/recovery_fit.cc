@@ -40,6 +40,7 @@ std::optional<std::vector<RecoverySample>> CollectRecoverySamples(
         if (length == 0) return true;
         const std::vector<MaybeBox>& truth = evaluator.Truth(s);
         BaselineTracker tracker(config, variant);
+        tracker.RecordRecoveryCandidates(true);
         ResetRunRandomness();
         tracker.Init(*sequence->Frame(0), InitBox(sequence->Info()));
         if (!item_progress(1.0 / length)) return false;
