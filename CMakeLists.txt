@@ -15,25 +15,42 @@ option(RGBD_WERROR "Treat compiler warnings as errors" OFF)
 option(RGBD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RGBD_BUILD_TESTS "Build the tests" ON)
 option(RGBD_BUILD_GUI "Build the Qt user interface" ON)
+option(RGBD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; with RGBD_SANITIZE)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 include(RgbdHelpers)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+add_compile_options(-Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wshadow=local>)
+else()
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wshadow-uncaptured-local>)
+endif()
 if(RGBD_WERROR)
   add_compile_options(-Werror)
 endif()
 if(RGBD_SANITIZE)
   # GCC warns that std::regex and std::function "may be used uninitialized"
   # under the sanitizers' instrumentation (false positives, not our code).
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-                      -Wno-maybe-uninitialized)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
   # -O1 -g1 keeps line numbers in the reports and builds ~40 % faster than
   # RelWithDebInfo's -O2 -g (the sanitizer build is most of .ci/run's time).
   set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+endif()
+
+if(RGBD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT RGBD_SANITIZE)
+    message(FATAL_ERROR "RGBD_FUZZ needs clang (CXX=clang++) and RGBD_SANITIZE=ON")
+  endif()
+  # Coverage for libFuzzer in the code it explores; the sanitizer runtime
+  # gives the hooks a default, so every other program links as before.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Headers are included by project path ("tracking/core/box.h").

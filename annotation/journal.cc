@@ -45,12 +45,11 @@ std::string WithCrc(const std::string& body) {
 
 std::string ErrnoText() { return std::strerror(errno); }
 
-std::string ReadBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw DataError(file.string(), "cannot open file");
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
+// Whether a file, folder, FIFO, device or symlink (dangling too) is there:
+// a journal that is not a regular file is refused, not taken for none.
+bool AnythingAt(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::exists(std::filesystem::symlink_status(path, ec));
 }
 
 // A journal as read from disk.
@@ -257,8 +256,10 @@ std::filesystem::path Journal::PathFor(const std::filesystem::path& annotation_f
 Journal::Journal(const std::filesystem::path& annotation_file, int length)
     : path_(PathFor(annotation_file)), length_(length) {
   if (length < 0) throw std::invalid_argument("Journal: negative length");
-  if (!tracking::IsFile(path_)) return;
-  const std::string text = ReadBytes(path_);
+  if (!AnythingAt(path_)) return;
+  // A FIFO, a device or a dangling link where the journal goes is refused
+  // (ReadTextFile says which) rather than read or appended to.
+  const std::string text = tracking::ReadTextFile(path_);
   ParsedJournal parsed = ParseJournal(text, path_);
   if (parsed.length >= 0 && parsed.length != length) {
     throw DataError(path_.string(),
@@ -349,13 +350,13 @@ void Journal::Discard() {
 }
 
 bool HasJournal(const std::filesystem::path& annotation_file) {
-  return tracking::IsFile(Journal::PathFor(annotation_file));
+  return AnythingAt(Journal::PathFor(annotation_file));
 }
 
 std::optional<std::filesystem::path> SetJournalAside(
     const std::filesystem::path& annotation_file) {
   const std::filesystem::path journal = Journal::PathFor(annotation_file);
-  if (!tracking::IsFile(journal)) return std::nullopt;
+  if (!AnythingAt(journal)) return std::nullopt;
   const std::filesystem::path aside = FreeSiblingName(journal, ".set-aside");
   std::error_code ec;
   std::filesystem::rename(journal, aside, ec);
@@ -368,14 +369,14 @@ Recovery Recover(const std::filesystem::path& annotation_file) {
   const std::filesystem::path journal = Journal::PathFor(annotation_file);
   const bool saved = tracking::IsFile(annotation_file);
   Recovery recovery;
-  if (!tracking::IsFile(journal)) {
+  if (!AnythingAt(journal)) {
     if (!saved)
       throw DataError(annotation_file.string(), "no annotation file and no journal");
     recovery.track = ReadAnnotation(annotation_file);
     return recovery;
   }
   recovery.journal_found = true;
-  ParsedJournal parsed = ParseJournal(ReadBytes(journal), journal);
+  ParsedJournal parsed = ParseJournal(tracking::ReadTextFile(journal), journal);
   if (saved) {
     recovery.track = ReadAnnotation(annotation_file);
   } else if (parsed.length >= 0) {

@@ -14,6 +14,8 @@ packages=(
   qtbase5-dev libqt5charts5-dev libqt5svg5-dev libvtk9-qt-dev libopenmpi-dev
   # tests and benchmarks; a virtual display, fonts and Mesa for GUI tests without a screen
   libgtest-dev libbenchmark-dev xvfb xauth fonts-dejavu-core libgl1-mesa-dri
+  # the sanitizer build and the fuzz targets of tests/fuzz (clang's libFuzzer)
+  clang libclang-rt-14-dev
 )
 
 missing=()

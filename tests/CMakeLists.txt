@@ -10,6 +10,7 @@ target_compile_definitions(rgbd_test_main PRIVATE RGBD_SOURCE_DIR="${PROJECT_SOU
 add_subdirectory(tracking)
 add_subdirectory(annotation)
 add_subdirectory(app)
+add_subdirectory(fuzz)
 if(RGBD_BUILD_GUI)
   add_subdirectory(ui)
 endif()

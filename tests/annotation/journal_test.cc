@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -359,6 +360,34 @@ TEST(JournalTest, AJournalForAnotherLengthIsRefused) {
   WriteAnnotation(f.file, AnnotationTrack(12));
   EXPECT_THROW(Recover(f.file), DataError);
   EXPECT_THROW(Journal(f.file, 12), DataError);
+}
+
+// A journal that is a FIFO (a downloaded folder can hold one) blocked the
+// annotator's open for ever; a symlink to /dev/zero was read until memory ran
+// out. Both are refused, naming the journal.
+TEST(JournalTest, AJournalThatIsNotARegularFileIsRefusedNotRead) {
+  Fixture f;
+  WriteAnnotation(f.file, AnnotationTrack(3));
+  ASSERT_EQ(::mkfifo(f.journal.c_str(), 0600), 0);
+  try {
+    Recover(f.file);
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find(".journal: is not a regular file"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(HasJournal(f.file));  // so that the annotator asks, and is told
+  EXPECT_THROW(Journal(f.file, 3), DataError);
+  std::filesystem::remove(f.journal);
+  std::filesystem::create_symlink("/dev/zero", f.journal);
+  EXPECT_THROW(Recover(f.file), DataError);
+  EXPECT_THROW(Journal(f.file, 3), DataError);  // never appended to
+  // Set aside, it no longer stands in the way.
+  ASSERT_TRUE(SetJournalAside(f.file));
+  EXPECT_FALSE(HasJournal(f.file));
+  Journal journal(f.file, 3);
+  journal.Append(ChangeKind::kEdit, {{1, Manual(2)}});
+  EXPECT_EQ(*Recover(f.file).track.At(1).box, (Box{2, 2, 30, 40}));
 }
 
 TEST(JournalTest, AJournalWithoutASavedFileRecoversANewAnnotation) {

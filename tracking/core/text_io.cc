@@ -122,25 +122,47 @@ bool IsPlainName(const std::string& name) {
          name.find_first_of(std::string("/\\\0", 3)) == std::string::npos;
 }
 
-std::vector<std::string> ReadLines(const std::filesystem::path& file) {
+std::string ReadTextFile(const std::filesystem::path& file) {
   // An ifstream opens a folder and reads it as empty.
   if (IsFolder(file)) throw DataError(file.string(), "is a folder, not a file");
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw DataError(file.string(), "file not found");
   // A FIFO would block the open, a device (/dev/zero) be read forever.
-  if (std::error_code ec; std::filesystem::exists(file, ec) && !IsFile(file)) {
-    throw DataError(file.string(), "is not a regular file");
+  if (!IsFile(file)) throw DataError(file.string(), "is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw DataError(file.string(), "cannot read file: " + ec.message());
+  if (size > kMaxTextFileBytes) {
+    throw DataError(file.string(),
+                    std::to_string(size >> 20) + " MB, more than the " +
+                        std::to_string(kMaxTextFileBytes >> 20) +
+                        " MB a text file of a sequence may have; refused");
   }
   std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(file, ec);
-    throw DataError(file.string(),
-                    exists ? "cannot open file: " + ErrnoText() : "file not found");
+  if (!in) throw DataError(file.string(), "cannot open file: " + ErrnoText());
+  // Stop once past the limit, in case the file grew since its size was read.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)), in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes) {
+      throw DataError(file.string(), "grew past " + std::to_string(kMaxTextFileBytes >> 20) +
+                                         " MB while being read; refused");
+    }
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
   if (in.bad()) throw DataError(file.string(), "cannot read file: " + ErrnoText());
-  std::string text = buffer.str();
+  return text;
+}
+
+std::vector<std::string> ReadLines(const std::filesystem::path& file) {
+  std::string text = ReadTextFile(file);
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  const std::size_t count =
+      static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
+      (!text.empty() && text.back() != '\n' ? 1 : 0);
+  if (count > kMaxTextLines) {
+    throw DataError(file.string(), "more than " + std::to_string(kMaxTextLines) +
+                                       " lines; refused");
+  }
 
   std::vector<std::string> lines;
   std::size_t start = 0;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -13,8 +15,23 @@ namespace rgbd::tracking {
 // parsed and printed independently of the C locale (the GUI sets it from the
 // environment, and "1,5" must never be read for 1.5).
 
+// The limits of every text file a sequence, dataset or results folder names
+// (lists, ground truth, JSON, annotations, journals): a text file is refused
+// when larger than kMaxTextFileBytes or, read as lines, when it has more than
+// kMaxTextLines; a bigger one is not data of this tool but a file meant to
+// exhaust memory (a line is ~32 bytes of bookkeeping however short: 256 MB of
+// newlines would need 8 GB). 4 million lines are 37 hours of 30 Hz frames.
+inline constexpr std::uintmax_t kMaxTextFileBytes = 256u << 20;
+inline constexpr std::size_t kMaxTextLines = 4'000'000;
+
+// The bytes of a text file as they are. Throws DataError naming the file when
+// it is missing, a folder, not a regular file (a FIFO would block, a device
+// like /dev/zero never end), larger than kMaxTextFileBytes or unreadable.
+std::string ReadTextFile(const std::filesystem::path& file);
+
 // The lines of a text file, without line terminators ("\r\n" too) and without
-// a UTF-8 byte order mark. Throws DataError when the file cannot be opened.
+// a UTF-8 byte order mark. Throws DataError as ReadTextFile does, and when
+// there are more than kMaxTextLines.
 std::vector<std::string> ReadLines(const std::filesystem::path& file);
 
 // The lines of a per-frame file (ground truth, results, tags), where line i is

@@ -17,9 +17,11 @@ int LineAt(const std::string& text, std::size_t byte) {
 }
 
 // A scan of brackets outside strings, before the parser sees the text: cheap,
-// and it names the line where the nesting goes too deep.
-void CheckDepth(const std::string& text, const std::filesystem::path& file) {
+// and it names the line where the nesting goes too deep or the values become
+// too many.
+void CheckShape(const std::string& text, const std::filesystem::path& file) {
   int depth = 0;
+  std::size_t values = 1;
   bool in_string = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -31,8 +33,14 @@ void CheckDepth(const std::string& text, const std::filesystem::path& file) {
       }
     } else if (c == '"') {
       in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) {
+    } else if (c == ',' || c == '[' || c == '{') {
+      if (++values > kMaxJsonValues) {
+        throw DataError(file.string(),
+                        LineAt(text, i),
+                        "more than " + std::to_string(kMaxJsonValues) +
+                            " JSON values; refused");
+      }
+      if (c != ',' && ++depth > kMaxJsonDepth) {
         throw DataError(file.string(),
                         LineAt(text, i),
                         "invalid JSON: arrays and objects nested deeper than " +
@@ -47,7 +55,7 @@ void CheckDepth(const std::string& text, const std::filesystem::path& file) {
 }  // namespace
 
 ordered_json ParseJsonText(const std::string& text, const std::filesystem::path& file) {
-  CheckDepth(text, file);
+  CheckShape(text, file);
   try {
     return ordered_json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -61,8 +69,8 @@ ordered_json ParseJsonText(const std::string& text, const std::filesystem::path&
 }
 
 ordered_json ReadJsonFile(const std::filesystem::path& file) {
-  std::string text;
-  for (const std::string& line : ReadLines(file)) text += line + '\n';
+  std::string text = ReadTextFile(file);
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   return ParseJsonText(text, file);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -11,14 +12,20 @@ namespace rgbd::tracking {
 // The project's own files nest 4 deep at most; a hostile one nested 100,000
 // deep would overflow the stack of whatever walks it recursively.
 constexpr int kMaxJsonDepth = 64;
+// A parsed value takes 16 to ~60 bytes, whatever its text's length ("0,"):
+// 8 million values stay under ~0.5 GB; frames.json of a million frames has 4
+// million, the eval report of 1,000 sequences and 10 trackers with frames 4.5.
+constexpr std::size_t kMaxJsonValues = 8'000'000;
 
 // Parses the JSON `text` of `file` (frames.json, manifest.json, eval reports,
 // params.json, ...). Throws DataError(file, line) when it is not valid JSON or
-// nests deeper than kMaxJsonDepth; the message quotes at most a short excerpt.
+// nests deeper than kMaxJsonDepth or holds more than kMaxJsonValues values;
+// the message quotes at most a short excerpt.
 nlohmann::ordered_json ParseJsonText(const std::string& text,
                                      const std::filesystem::path& file);
 
-// ReadLines(file) joined and parsed with ParseJsonText.
+// ReadTextFile(file) (its limits, without a byte order mark) parsed with
+// ParseJsonText.
 nlohmann::ordered_json ReadJsonFile(const std::filesystem::path& file);
 
 // The value for an error message, bounded and without recursion: a scalar as

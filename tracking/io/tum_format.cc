@@ -15,6 +15,8 @@
 namespace rgbd::tracking {
 namespace {
 
+constexpr double kMaxTimestampSeconds = 1e11;
+
 bool AllDigits(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
     return std::isdigit(c) != 0;
@@ -38,7 +40,12 @@ int64_t ParseTimestampUs(const std::string& text,
     return us;
   }
   const double seconds = ParseNumber(text, file, line, "timestamp");
-  if (std::isnan(seconds)) throw DataError(file.string(), line, "timestamp is NaN");
+  // 1e11 s is the year 5138; beyond it microseconds would overflow (a
+  // timestamp without its dot, "1305031102175304", reads as 4e7 years).
+  if (!(std::fabs(seconds) < kMaxTimestampSeconds)) {
+    throw DataError(file.string(), line,
+                    "timestamp \"" + Excerpt(text, 40) + "\" is not a time in seconds");
+  }
   return std::llround(seconds * 1e6);
 }
 

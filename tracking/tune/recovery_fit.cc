@@ -19,6 +19,24 @@ Eigen::VectorXd Sigmoid(const Eigen::VectorXd& s) {
   return (1.0 / (1.0 + (-s.array()).exp())).matrix();
 }
 
+// Per frame: whether the target's visible box is at least
+// min_visible_fraction of the largest within visible_window frames.
+std::vector<bool> MostlyInSight(const std::vector<MaybeBox>& truth,
+                                const RecoverySampleOptions& options) {
+  const int n = static_cast<int>(truth.size());
+  std::vector<bool> in_sight(static_cast<std::size_t>(n), false);
+  for (int i = 0; i < n; ++i) {
+    if (!truth[i]) continue;
+    double largest = 0.0;
+    for (int j = std::max(0, i - options.visible_window);
+         j <= std::min(n - 1, i + options.visible_window); ++j) {
+      if (truth[j]) largest = std::max(largest, truth[j]->Area());
+    }
+    in_sight[i] = truth[i]->Area() >= options.min_visible_fraction * largest;
+  }
+  return in_sight;
+}
+
 }  // namespace
 
 std::optional<std::vector<RecoverySample>> CollectRecoverySamples(
@@ -39,6 +57,7 @@ std::optional<std::vector<RecoverySample>> CollectRecoverySamples(
         const int length = sequence->Length();
         if (length == 0) return true;
         const std::vector<MaybeBox>& truth = evaluator.Truth(s);
+        const std::vector<bool> in_sight = MostlyInSight(truth, options);
         BaselineTracker tracker(config, variant);
         tracker.RecordRecoveryCandidates(true);
         ResetRunRandomness();
@@ -50,7 +69,7 @@ std::optional<std::vector<RecoverySample>> CollectRecoverySamples(
           for (const BaselineTracker::RecoveryCandidate& c : tracker.RecoveryCandidates()) {
             RecoverySample sample;
             sample.features = RecoveryFeatures(c.evidence);
-            sample.positive = target && Iou(c.box, *target) >= options.positive_iou;
+            sample.positive = target && in_sight[i] && Iou(c.box, *target) >= options.positive_iou;
             per_sequence[s].push_back(sample);
           }
           if (!item_progress(static_cast<double>(i + 1) / length)) return false;

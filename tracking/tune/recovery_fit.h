@@ -24,6 +24,14 @@ struct RecoverySample {
 
 struct RecoverySampleOptions {
   double positive_iou = 0.5;
+  // A positive also needs the target mostly in sight: its ground-truth box
+  // at least this share of the largest one within visible_window frames
+  // either side (the box is the visible part). Recovering onto a
+  // half-hidden target was what the first fit learned, and the tracker
+  // resumed badly from it (tuneB 61.0 % against 66.5 for the hand-set
+  // test); 0 turns the condition off.
+  double min_visible_fraction = 0.5;
+  int visible_window = 30;
 };
 
 // Every recovery candidate of `config` (an options set of the evaluator's

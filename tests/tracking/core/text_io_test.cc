@@ -63,6 +63,40 @@ TEST(TextIoTest, ReadLinesRefusesWhatIsNotARegularFile) {
   EXPECT_NE(message.find("gt.txt: is not a regular file"), std::string::npos) << message;
 }
 
+// A file bigger than any list or ground truth (here sparse: no disk used) is
+// refused from its size, before a byte is read.
+TEST(TextIoTest, ReadLinesRefusesAFileOverTheSizeLimit) {
+  TempDir dir;
+  WriteFile(dir / "huge.txt", "1,2,3,4\n");
+  std::filesystem::resize_file(dir / "huge.txt", kMaxTextFileBytes + 1);
+  const std::string message = DataErrorOf([&] { ReadLines(dir / "huge.txt"); });
+  EXPECT_NE(message.find("huge.txt: 256 MB, more than the 256 MB"), std::string::npos)
+      << message;
+  std::filesystem::resize_file(dir / "huge.txt", 100);
+  EXPECT_EQ(ReadLines(dir / "huge.txt").size(), 2u);  // "1,2,3,4" and the NUL bytes
+}
+
+// Four million newlines are 4 MB on disk but would take 128 MB as lines; one
+// more than the limit is refused, the limit itself is read.
+TEST(TextIoTest, ReadLinesRefusesMoreLinesThanTheLimit) {
+  TempDir dir;
+  WriteFile(dir / "at_limit.txt", std::string(kMaxTextLines, '\n'));
+  EXPECT_EQ(ReadLines(dir / "at_limit.txt").size(), kMaxTextLines);
+  WriteFile(dir / "over.txt", std::string(kMaxTextLines, '\n') + "x");
+  const std::string message = DataErrorOf([&] { ReadLines(dir / "over.txt"); });
+  EXPECT_NE(message.find("over.txt: more than 4000000 lines"), std::string::npos) << message;
+}
+
+TEST(TextIoTest, ReadTextFileKeepsTheBytesAsTheyAre) {
+  TempDir dir;
+  const std::string bytes("\xEF\xBB\xBF" "a\r\n\0b", 8);
+  WriteFile(dir / "a.bin", bytes);
+  EXPECT_EQ(ReadTextFile(dir / "a.bin"), bytes);
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(DataErrorOf([&] { ReadTextFile(dir / "fifo"); }).find("is not a regular file"),
+            std::string::npos);
+}
+
 TEST(TextIoTest, ExcerptCutsLongTextAtACharacter) {
   EXPECT_EQ(Excerpt("short"), "short");
   EXPECT_EQ(Excerpt(std::string(1 << 20, 'x')), std::string(80, 'x') + "...");

@@ -35,6 +35,22 @@ TEST(JsonFileTest, RefusesDeepNestingNamingFileAndLine) {
       << message.substr(0, 300);
 }
 
+// "0," is two bytes of text but 16 bytes parsed, "{}," 3 bytes and ~60: a
+// count of values bounds the parser's memory whatever the text's size.
+TEST(JsonFileTest, RefusesMoreValuesThanTheLimit) {
+  TempDir dir;
+  std::string at_limit = "[0";
+  for (std::size_t i = 1; i < kMaxJsonValues - 1; ++i) at_limit += ",0";
+  EXPECT_EQ(ParseJsonText(at_limit + "]", dir / "a.json").size(), kMaxJsonValues - 1);
+  WriteFile(dir / "many.json", "{\n\"a\": " + at_limit + ",0,0]}\n");
+  const std::string message = DataErrorOf([&] { ReadJsonFile(dir / "many.json"); });
+  EXPECT_NE(message.find("many.json:2: more than 8000000 JSON values"), std::string::npos)
+      << message.substr(0, 300);
+  // Commas inside strings are text, not values.
+  EXPECT_TRUE(ParseJsonText("[\"" + std::string(kMaxJsonValues + 1, ',') + "\"]",
+                            dir / "b.json").is_array());
+}
+
 TEST(JsonFileTest, BracketsInsideStringsDoNotCount) {
   TempDir dir;
   const std::string text =

@@ -1,5 +1,6 @@
 #include "tracking/io/tum_format.h"
 
+#include <cstdio>
 #include <cmath>
 #include <stdexcept>
 
@@ -102,9 +103,15 @@ TEST(TumFormatTest, AssociationsDepthFirstAreDetectedByContent) {
   // The same with the columns swapped reads the same.
   TempDir dir;
   std::string swapped;
+  const auto seconds = [](int64_t us) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%lld.%06lld", static_cast<long long>(us / 1000000),
+                  static_cast<long long>(us % 1000000));
+    return std::string(text);
+  };
   for (const auto& pair : pairs) {
-    swapped += std::to_string(pair.color.timestamp_us) + " " + pair.color.file + " " +
-               std::to_string(pair.depth.timestamp_us) + " " + pair.depth.file + "\n";
+    swapped += seconds(pair.color.timestamp_us) + " " + pair.color.file + " " +
+               seconds(pair.depth.timestamp_us) + " " + pair.depth.file + "\n";
   }
   WriteFile(dir / "associations.txt", swapped);
   const auto again = ReadTumAssociations(dir / "associations.txt");
@@ -228,6 +235,15 @@ TEST(TumFormatTest, BadListLinesNameFileAndLine) {
   WriteFile(dir / "associations.txt", "1.0 depth/1.png 1.0\n");
   message = DataErrorOf([&] { ReadTumAssociations(dir / "associations.txt"); });
   EXPECT_TRUE(Contains(message, "associations.txt:1:")) << message;
+  // Found by fuzzing: a timestamp without its dot (or 1e300) overflowed the
+  // microseconds, undefined behaviour that paired frames at random.
+  for (const char* stamp : {"1305031102175304", "1e300", "-1e12"}) {
+    WriteFile(dir / "rgb.txt", "1.0 rgb/1.png\n" + std::string(stamp) + " rgb/2.png\n");
+    message = DataErrorOf([&] { ReadTumList(dir / "rgb.txt"); });
+    EXPECT_TRUE(Contains(message, "rgb.txt:2: timestamp \"" + std::string(stamp) +
+                                      "\" is not a time in seconds"))
+        << message;
+  }
 }
 
 // Sequences come from the internet: /etc/passwd was opened from a list.
