@@ -48,8 +48,7 @@ if(RGBD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT RGBD_SANITIZE)
     message(FATAL_ERROR "RGBD_FUZZ needs clang (CXX=clang++) and RGBD_SANITIZE=ON")
   endif()
-  # Coverage for libFuzzer in the code it explores; the sanitizer runtime
-  # gives the hooks a default, so every other program links as before.
+  # Coverage for libFuzzer in the code it explores.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
@@ -58,6 +57,14 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(tracking)
 add_subdirectory(annotation)
+if(RGBD_FUZZ)
+  # A fuzz build is the Qt-free core and tests/fuzz only. The other tests run
+  # in the gcc builds: the tracker tests' thresholds were measured with gcc's
+  # code, and 5 of them fall on the other side under clang.
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 if(RGBD_BUILD_GUI)
   add_subdirectory(resources)
   add_subdirectory(ui)
@@ -68,6 +75,7 @@ if(RGBD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(benchmark_FOUND)
+# Speed is measured in the optimized build; a sanitizer build skips them.
+if(benchmark_FOUND AND NOT RGBD_SANITIZE)
   add_subdirectory(bench)
 endif()

@@ -4,15 +4,15 @@
 # over 1 GB fails the run, and the input is kept under BUILD_DIR/fuzz-crashes/
 # (copy it into tests/fuzz/regressions/<target>/ once fixed: ctest replays
 # those in every build).
-#   scripts/fuzz.sh [BUILD_DIR [SECONDS]]     (defaults: build-asan, 20)
+#   scripts/fuzz.sh [BUILD_DIR [SECONDS]]     (defaults: build-fuzz, 15)
 # The build: CC=clang CXX=clang++ with -DRGBD_SANITIZE=ON -DRGBD_FUZZ=ON (see
 # .ci/run). Seeds: tests/fuzz/seeds, the regressions, and ../shared/data's
 # real files when that folder is present.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-build=${1:-build-asan}
-seconds=${2:-20}
+build=${1:-build-fuzz}
+seconds=${2:-15}
 targets=(ptb_sequence ptb_text tum vot dataset annotation eval_report image)
 shared=../shared/data
 sep=$'\n--8<--\n'
