@@ -14,6 +14,12 @@ function(rgbd_test)
   endif()
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} ${ARG_MAIN})
+  # The non-GUI tests share one precompiled header (tests/CMakeLists.txt). A
+  # shared one of Qt's headers changed what QTest's mouse functions do in the
+  # GUI tests (a drag lost a frame), so those parse their headers.
+  if(ARG_MAIN STREQUAL "rgbd_test_main" AND TARGET rgbd_test_pch)
+    target_precompile_headers(${ARG_NAME} REUSE_FROM rgbd_test_pch)
+  endif()
   if(ARG_XVFB AND RGBD_XVFB_RUN)
     add_test(NAME ${ARG_NAME}
              COMMAND ${RGBD_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${ARG_NAME}>)

@@ -1,3 +1,16 @@
+# The tests' own code is compiled without optimization: it is half of every
+# build's compile time and runs for seconds; the code under test keeps the
+# build type's flags (the libraries are built outside this folder). The last
+# -O wins, so this overrides the build type's -O2/-O3/-O1.
+add_compile_options(-O0)
+
+# One precompiled header of what nearly every test includes, reused by the
+# non-GUI tests (rgbd_test: same flags; the GUI tests' Qt flags differ).
+add_library(rgbd_test_pch OBJECT pch.cc)
+target_link_libraries(rgbd_test_pch PUBLIC GTest::gtest opencv_core)
+target_precompile_headers(rgbd_test_pch PRIVATE
+  <filesystem> <string> <vector> <gtest/gtest.h> <opencv2/core.hpp>)
+
 add_library(rgbd_test_support STATIC test_main.cc)
 target_compile_definitions(rgbd_test_support PRIVATE RGBD_TEST_MAIN_EXTERNAL=1
                            RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

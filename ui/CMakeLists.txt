@@ -38,3 +38,5 @@ target_link_libraries(rgbd_ui
     ${VTK_LIBRARIES}
 )
 vtk_module_autoinit(TARGETS rgbd_ui MODULES ${VTK_LIBRARIES})
+# Qt's headers are most of each file's compile time.
+target_precompile_headers(rgbd_ui PRIVATE <QtWidgets/QtWidgets> <opencv2/core.hpp>)

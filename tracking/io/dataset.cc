@@ -322,6 +322,16 @@ std::optional<double> TargetSpeed(const std::vector<MaybeBox>& truth) {
 std::filesystem::path ResultsFile(const std::filesystem::path& results_dir,
                                   const std::string& tracker,
                                   const std::string& sequence) {
+  // Names from a command line or a manifest become path components: one that
+  // is "..", absolute or has a '/' would read or write outside the folder.
+  for (const std::string* name : {&tracker, &sequence}) {
+    if (!IsPlainName(*name)) {
+      throw DataError(results_dir.string(),
+                      "\"" + Excerpt(*name, 80) + "\" is not a plain " +
+                          (name == &tracker ? "tracker" : "sequence") +
+                          " name (a folder name without '/', '.' or '..')");
+    }
+  }
   return results_dir / tracker / (sequence + ".txt");
 }
 

@@ -99,6 +99,7 @@ std::vector<MaybeBox> ReadGroundTruth(const std::filesystem::path& sequence_dir)
 std::optional<double> TargetSpeed(const std::vector<MaybeBox>& truth);
 
 // A results folder holds RESDIR/<tracker>/<seq>.txt (PTB results files).
+// Throws DataError naming the folder when a name is not plain (IsPlainName).
 std::filesystem::path ResultsFile(const std::filesystem::path& results_dir,
                                   const std::string& tracker,
                                   const std::string& sequence);

@@ -278,6 +278,21 @@ TEST(DatasetTest, ResultsCarryConfidenceInAColumnOrAConfFile) {
   EXPECT_EQ(ListTrackers(dir / "res"), (std::vector<std::string>{"kcf", "rgbd"}));
   ExpectDataError([&] { ListTrackers(dir / "nores"); }, "nores");
   EXPECT_EQ(ResultsFile(dir / "res", "kcf", "bear"), dir / "res" / "kcf" / "bear.txt");
+  // `eval --trackers ../x` or a sequence "/etc/passwd" stays inside the folder.
+  const auto refusal = [&](const std::string& tracker, const std::string& sequence) {
+    try {
+      ResultsFile(dir / "res", tracker, sequence);
+    } catch (const DataError& e) {
+      EXPECT_EQ(e.file(), (dir / "res").string());
+      return std::string(e.what());
+    }
+    return std::string("no DataError");
+  };
+  EXPECT_NE(refusal("../kcf", "bear").find("\"../kcf\" is not a plain tracker name"),
+            std::string::npos);
+  EXPECT_NE(refusal("kcf", "/etc/passwd").find("\"/etc/passwd\" is not a plain sequence"),
+            std::string::npos);
+  EXPECT_NE(refusal("..", "bear").find("not a plain tracker"), std::string::npos);
 
   const fs::path file = dir / "res" / "kcf" / "bear.txt";
   test::WriteFile(file, "10,20,40,60,0,0.75\nNaN,NaN,NaN,NaN,1,0.1\n1,2,3,4\n");
