@@ -137,14 +137,20 @@ struct BaselineOptions {
   // The occluded search's own growth and largest size (the weak-detection
   // search of Track keeps the two above): the recovery test is stricter
   // than Track's choice, so the region may reach further, up to the whole
-  // image.
+  // image. Both searched on tuneA (session 9, `tune --params
+  // occluded_search_growth,max_occluded_search_factor`): growth 0 / 0.05 /
+  // 0.1 / 0.2 gave 62.7 / 65.1 / 66.6 / 64.9 %, the largest factor 4 / 8 /
+  // 16 gave 65.6 / 66.6 / 66.5 %: the values of the weak-detection search
+  // are the best found.
   double occluded_search_growth = 0.1;
   double max_occluded_search_factor = 8.0;
   // With learned_recovery the recovery test is a logistic model of each
   // candidate's evidence (recovery_model.h) instead of the recover_*
   // thresholds: the candidate of highest probability recovers when it
   // reaches recover_min_probability. `rgbdtrack tune --fit-recovery` fits
-  // the model on a tune split.
+  // the model on a tune split. Off: fitted on tuneA (2 rounds, labels with
+  // the target mostly in sight), its best threshold 0.6 gave 63.2 % on
+  // tuneA and 64.0 on tuneB against the thresholds' 66.5 and 68.3.
   bool learned_recovery = false;
   double recover_min_probability = 0.5;
   RecoveryModel recovery_model;
