@@ -4,7 +4,10 @@
 # over 1 GB fails the run, and the input is kept under BUILD_DIR/fuzz-crashes/
 # (copy it into tests/fuzz/regressions/<target>/ once fixed: ctest replays
 # those in every build).
-#   scripts/fuzz.sh [BUILD_DIR [SECONDS]]     (defaults: build-fuzz, 15)
+#   scripts/fuzz.sh [BUILD_DIR [SECONDS [SEED]]]   (defaults: build-fuzz, 15, 0)
+# SEED 0 lets libFuzzer pick one (exploration, printed in the logs); CI passes
+# a fixed seed so that its run explores the same inputs every time and a
+# failure it reports can be reproduced.
 # The build: CC=clang CXX=clang++ with -DRGBD_SANITIZE=ON -DRGBD_FUZZ=ON (see
 # .ci/run). Seeds: tests/fuzz/seeds, the regressions, and ../shared/data's
 # real files when that folder is present.
@@ -13,6 +16,7 @@ cd "$(dirname "$0")/.."
 
 build=${1:-build-fuzz}
 seconds=${2:-15}
+seed=${3:-0}
 targets=(ptb_sequence ptb_text tum vot dataset annotation eval_report image)
 shared=../shared/data
 sep=$'\n--8<--\n'
@@ -56,7 +60,7 @@ run_one() {
   local t=$1
   local log="$crashes/$t.log"
   if "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
-       -malloc_limit_mb=1024 -max_len=32768 -print_final_stats=1 \
+       -malloc_limit_mb=1024 -max_len=32768 -print_final_stats=1 -seed="$seed" \
        -artifact_prefix="$crashes/$t-" "$work/$t" > "$log" 2>&1; then
     echo "fuzz $t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') inputs, no failure"
   else
@@ -66,6 +70,6 @@ run_one() {
   fi
 }
 export -f run_one
-export build seconds crashes work
+export build seconds seed crashes work
 # Two at a time, one per core.
 printf '%s\n' "${targets[@]}" | xargs -P 2 -I{} bash -c 'run_one {}'

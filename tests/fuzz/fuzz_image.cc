@@ -1,6 +1,8 @@
 // A frame's image file: the header checks written for this project (PNG
-// signature, IHDR, IEND; JPEG markers up to the frame header; the declared
-// size) before OpenCV's decoder sees the bytes.
+// chunk structure; JPEG markers up to the frame header; the declared size),
+// then the PNG decoder of png_decoder.h (libpng with its errors caught and its
+// allocations bounded) or OpenCV's JPEG decoder, read as colour frames and
+// as depth frames are.
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/fuzz/fuzz_support.h"
@@ -11,5 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   const std::filesystem::path file = fuzz::FreshFolder("image") / "frame.png";
   fuzz::WriteFile(file, std::string(reinterpret_cast<const char*>(data), size));
   fuzz::Expect([&] { tracking::ReadImageFile(file, cv::IMREAD_UNCHANGED); });
+  fuzz::Expect([&] { tracking::ReadImageFile(file, cv::IMREAD_COLOR); });
   return 0;
 }

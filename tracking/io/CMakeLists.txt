@@ -6,6 +6,7 @@ add_library(rgbd_tracking_io
   frame_cache.cc
   frame_loader.cc
   json_file.cc
+  png_decoder.cc
   ptb_format.cc
   sequence.cc
   sequence_info.cc
@@ -19,5 +20,6 @@ target_link_libraries(rgbd_tracking_io
     nlohmann_json::nlohmann_json
   PRIVATE
     opencv_imgcodecs
+    PNG::PNG
     Threads::Threads
 )

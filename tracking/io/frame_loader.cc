@@ -15,6 +15,7 @@
 #include "tracking/core/data_error.h"
 #include "tracking/core/text_io.h"
 #include "tracking/io/depth_codec.h"
+#include "tracking/io/png_decoder.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -23,34 +24,24 @@ using Bytes = std::vector<uchar>;
 
 constexpr std::array<uchar, 8> kPngSignature = {
     0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-// The whole IEND chunk: zero length, type, CRC. It is always the last chunk.
-constexpr std::array<uchar, 12> kPngEnd = {
-    0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
 
 bool StartsWith(const Bytes& bytes, const uchar* prefix, std::size_t n) {
   return bytes.size() >= n && std::equal(prefix, prefix + n, bytes.begin());
 }
 
-// Trailing bytes after IEND are tolerated (decoders ignore them); a file cut
-// short cannot hold these 12 bytes with their CRC except by vanishing chance.
-bool HasPngEnd(const Bytes& bytes) {
-  const std::size_t tail = std::min<std::size_t>(bytes.size(), 4096);
-  const auto begin = bytes.end() - static_cast<std::ptrdiff_t>(tail);
-  return std::search(begin, bytes.end(), kPngEnd.begin(), kPngEnd.end()) != bytes.end();
+bool IsPng(const Bytes& bytes) {
+  return StartsWith(bytes, kPngSignature.data(), kPngSignature.size());
 }
 
 bool EndsWith(const Bytes& bytes, std::size_t size, const uchar* suffix, std::size_t n) {
   return size >= n && std::equal(suffix, suffix + n, bytes.begin() + (size - n));
 }
 
-// Why the bytes are cut short, or "" when they are complete.
-std::string TruncationProblem(const Bytes& bytes) {
-  if (StartsWith(bytes, kPngSignature.data(), kPngSignature.size())) {
-    if (!HasPngEnd(bytes)) {
-      return "truncated PNG: the file ends before its IEND chunk";
-    }
-    return "";
-  }
+// Why the bytes are cut short or, for a PNG, their chunks malformed; "" when
+// they are sound. The decoders would fill the missing rows of a truncated
+// file in and succeed.
+std::string StructureProblem(const Bytes& bytes) {
+  if (IsPng(bytes)) return PngStructureProblem(bytes.data(), bytes.size());
   const uchar jpeg_start[] = {0xFF, 0xD8};
   if (StartsWith(bytes, jpeg_start, 2)) {
     // Some writers pad JPEG files with zeros after the end marker.
@@ -107,7 +98,7 @@ uint32_t BigEndian(const Bytes& bytes, std::size_t at, int n) {
 // The size a PNG's IHDR or a JPEG's SOF declares, read before decoding;
 // empty when the bytes are neither or the header is malformed.
 std::optional<cv::Size> DeclaredSize(const Bytes& bytes) {
-  if (StartsWith(bytes, kPngSignature.data(), kPngSignature.size())) {
+  if (IsPng(bytes)) {
     // IHDR is always the first chunk: length 13, "IHDR", width, height, ...
     const uchar ihdr[] = {'I', 'H', 'D', 'R'};
     if (bytes.size() < 33 || BigEndian(bytes, 8, 4) != 13 ||
@@ -195,7 +186,7 @@ cv::Mat ReadImage(const std::filesystem::path& file,
                   const std::function<void(const cv::Size&)>& check_size) {
   const Bytes bytes = ReadBytes(file);
   if (bytes.empty()) throw DataError(file.string(), "empty image file");
-  if (const std::string problem = TruncationProblem(bytes); !problem.empty()) {
+  if (const std::string problem = StructureProblem(bytes); !problem.empty()) {
     throw DataError(file.string(), problem);
   }
   // Only PNG and JPEG are frames; OpenCV's other decoders are not reached by
@@ -214,6 +205,9 @@ cv::Mat ReadImage(const std::filesystem::path& file,
                         " megapixels read; refused without decoding");
   }
   if (check_size) check_size(*size);
+  if (IsPng(bytes) && (flags == cv::IMREAD_COLOR || flags == cv::IMREAD_UNCHANGED)) {
+    return DecodePng(bytes.data(), bytes.size(), flags, file.string(), kMaxImagePixels);
+  }
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, flags);

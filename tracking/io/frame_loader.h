@@ -26,9 +26,12 @@ RgbdFrame LoadFrame(const SequenceInfo& info, int index);
 constexpr std::uintmax_t kMaxImageFileBytes = 64u << 20;
 constexpr int64_t kMaxImagePixels = int64_t{1} << 25;
 
-// Reads an image file with cv::imdecode `flags` (cv::IMREAD_*), refusing
-// what would give a silently wrong image: a missing or empty file, a PNG that
-// ends before its IEND chunk or a JPEG that ends before its EOI marker (the
+// Reads an image file as cv::imdecode would with `flags` (cv::IMREAD_*; a
+// PNG read with IMREAD_COLOR or IMREAD_UNCHANGED, as frames are, is decoded
+// by png_decoder.h: same pixels, errors as DataError, no libpng lines on
+// stderr, bounded allocations), refusing what would give a silently wrong
+// image: a missing or empty file, a PNG that ends before its IEND chunk or
+// whose chunks overrun the file, a JPEG that ends before its EOI marker (the
 // decoders fill the missing rows of such truncated files in and succeed), or
 // bytes that do not decode. Also refuses, before reading or decoding, what
 // is not a regular file under kMaxImageFileBytes (a FIFO would hang, a device

@@ -5,6 +5,7 @@ foreach(name
     frame_cache
     frame_loader
     json_file
+    png_decoder
     ptb_format
     sequence
     sequence_info
@@ -14,3 +15,5 @@ foreach(name
   rgbd_test(NAME tracking_io_${name}_test SOURCES ${name}_test.cc
             LIBS rgbd_tracking_io opencv_imgcodecs nlohmann_json::nlohmann_json)
 endforeach()
+# The decoder's test writes PNGs of every kind with libpng.
+target_link_libraries(tracking_io_png_decoder_test PRIVATE PNG::PNG)
