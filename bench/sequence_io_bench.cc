@@ -3,14 +3,22 @@
 // through the cache with prefetch while the viewer spends 10 ms on each frame
 // (drawing, a tracker). Only the wait in Frame() is timed; compare the rows as
 // ratios (the machines are noisy). Also the synthetic renderer: a full frame
-// against the ground-truth-only pass.
+// against the ground-truth-only pass. And the decoders of one frame's files:
+// png_decoder.h / jpeg_decoder.h against cv::imdecode on the same bytes.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "tracking/io/frame_loader.h"
+#include "tracking/io/jpeg_decoder.h"
+#include "tracking/io/png_decoder.h"
 #include "tracking/io/sequence.h"
 #include "tracking/synth/synth_scene.h"
 #include "tracking/synth/synth_suite.h"
@@ -42,6 +50,44 @@ void BM_LoadFrameFromDisk(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadFrameFromDisk)->Unit(benchmark::kMillisecond);
+
+// Frame 0's files: 0 the colour PNG, 1 the 16-bit depth PNG, 2 the colour
+// image as a JPEG (quality 95, OpenCV's default).
+const std::vector<uchar>& FrameBytes(int which) {
+  static const std::vector<std::vector<uchar>> files = [] {
+    const SequenceInfo info = ReadSequenceInfo(BenchSequence());
+    const auto read = [](const std::filesystem::path& file) {
+      std::ifstream in(file, std::ios::binary);
+      return std::vector<uchar>((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+    };
+    std::vector<uchar> jpeg;
+    cv::imencode(".jpg", cv::imread(info.frames[0].color.string()), jpeg);
+    return std::vector<std::vector<uchar>>{read(info.frames[0].color),
+                                           read(info.frames[0].depth), jpeg};
+  }();
+  return files[static_cast<std::size_t>(which)];
+}
+
+int FlagsOf(int which) { return which == 1 ? cv::IMREAD_UNCHANGED : cv::IMREAD_COLOR; }
+
+void BM_DecodeOurs(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const std::vector<uchar>& bytes = FrameBytes(which);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        which == 2 ? DecodeJpeg(bytes.data(), bytes.size(), FlagsOf(which), "f", kMaxImagePixels)
+                   : DecodePng(bytes.data(), bytes.size(), FlagsOf(which), "f", kMaxImagePixels));
+  }
+}
+BENCHMARK(BM_DecodeOurs)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_DecodeImdecode(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const std::vector<uchar>& bytes = FrameBytes(which);
+  for (auto _ : state) benchmark::DoNotOptimize(cv::imdecode(bytes, FlagsOf(which)));
+}
+BENCHMARK(BM_DecodeImdecode)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // Scrubs forward with 10 ms of viewer work per frame; times only Frame().
 void ScrubWithWork(benchmark::State& state, bool prefetch) {

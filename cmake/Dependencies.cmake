@@ -7,8 +7,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
-# Frames' PNGs are decoded with libpng directly (tracking/io/png_decoder.h).
+# Frames are decoded with libpng and libjpeg directly (tracking/io/png_decoder.h,
+# jpeg_decoder.h).
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 # liblinear and VLFeat ship no CMake package: wrap them as imported targets.
 find_path(LIBLINEAR_INCLUDE_DIR linear.h PATH_SUFFIXES liblinear)

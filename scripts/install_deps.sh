@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   # core
   libopencv-dev libopencv-contrib-dev libeigen3-dev liblinear-dev libvlfeat-dev
-  nlohmann-json3-dev libcli11-dev libspdlog-dev libpng-dev
+  nlohmann-json3-dev libcli11-dev libspdlog-dev libpng-dev libjpeg-dev
   # GUI: Qt 5 Widgets, Charts, Svg; VTK 9 with its Qt widget (needs MPI's C headers)
   qtbase5-dev libqt5charts5-dev libqt5svg5-dev libvtk9-qt-dev libopenmpi-dev
   # tests and benchmarks; a virtual display, fonts and Mesa for GUI tests without a screen

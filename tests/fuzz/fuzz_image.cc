@@ -1,8 +1,8 @@
 // A frame's image file: the header checks written for this project (PNG
 // chunk structure; JPEG markers up to the frame header; the declared size),
-// then the PNG decoder of png_decoder.h (libpng with its errors caught and its
-// allocations bounded) or OpenCV's JPEG decoder, read as colour frames and
-// as depth frames are.
+// then the decoders of png_decoder.h and jpeg_decoder.h (libpng and libjpeg
+// with their errors and warnings caught and their allocations bounded), read
+// as colour frames and as depth frames are.
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/fuzz/fuzz_support.h"

@@ -3,8 +3,10 @@
 add_library(rgbd_tracking_io
   dataset.cc
   depth_codec.cc
+  exif_orientation.cc
   frame_cache.cc
   frame_loader.cc
+  jpeg_decoder.cc
   json_file.cc
   png_decoder.cc
   ptb_format.cc
@@ -21,5 +23,6 @@ target_link_libraries(rgbd_tracking_io
   PRIVATE
     opencv_imgcodecs
     PNG::PNG
+    JPEG::JPEG
     Threads::Threads
 )

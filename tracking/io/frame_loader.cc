@@ -15,6 +15,7 @@
 #include "tracking/core/data_error.h"
 #include "tracking/core/text_io.h"
 #include "tracking/io/depth_codec.h"
+#include "tracking/io/jpeg_decoder.h"
 #include "tracking/io/png_decoder.h"
 
 namespace rgbd::tracking {
@@ -205,8 +206,11 @@ cv::Mat ReadImage(const std::filesystem::path& file,
                         " megapixels read; refused without decoding");
   }
   if (check_size) check_size(*size);
-  if (IsPng(bytes) && (flags == cv::IMREAD_COLOR || flags == cv::IMREAD_UNCHANGED)) {
-    return DecodePng(bytes.data(), bytes.size(), flags, file.string(), kMaxImagePixels);
+  if (flags == cv::IMREAD_COLOR || flags == cv::IMREAD_UNCHANGED) {
+    if (IsPng(bytes)) {
+      return DecodePng(bytes.data(), bytes.size(), flags, file.string(), kMaxImagePixels);
+    }
+    return DecodeJpeg(bytes.data(), bytes.size(), flags, file.string(), kMaxImagePixels);
   }
   cv::Mat image;
   try {

@@ -26,14 +26,14 @@ RgbdFrame LoadFrame(const SequenceInfo& info, int index);
 constexpr std::uintmax_t kMaxImageFileBytes = 64u << 20;
 constexpr int64_t kMaxImagePixels = int64_t{1} << 25;
 
-// Reads an image file as cv::imdecode would with `flags` (cv::IMREAD_*; a
-// PNG read with IMREAD_COLOR or IMREAD_UNCHANGED, as frames are, is decoded
-// by png_decoder.h: same pixels, errors as DataError, no libpng lines on
-// stderr, bounded allocations), refusing what would give a silently wrong
-// image: a missing or empty file, a PNG that ends before its IEND chunk or
-// whose chunks overrun the file, a JPEG that ends before its EOI marker (the
-// decoders fill the missing rows of such truncated files in and succeed), or
-// bytes that do not decode. Also refuses, before reading or decoding, what
+// Reads an image file as cv::imdecode would with `flags` (cv::IMREAD_*; read
+// with IMREAD_COLOR or IMREAD_UNCHANGED, as frames are, a PNG is decoded by
+// png_decoder.h and a JPEG by jpeg_decoder.h: the same pixels, errors as
+// DataError, nothing on stderr, bounded allocations), refusing what would
+// give a silently wrong image: a missing or empty file, a PNG that ends
+// before its IEND chunk or whose chunks overrun the file, a JPEG that ends
+// before its EOI marker or whose data is damaged (the decoders fill the
+// missing or undecodable rows in and succeed), or bytes that do not decode. Also refuses, before reading or decoding, what
 // is not a regular file under kMaxImageFileBytes (a FIFO would hang, a device
 // be read forever), anything but PNG and JPEG, and a header declaring more
 // than kMaxImagePixels. Throws DataError naming the file.

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "tracking/core/data_error.h"
+#include "tracking/io/exif_orientation.h"
 
 namespace rgbd::tracking {
 namespace {
@@ -169,52 +170,12 @@ class ReadStruct {
   png_infop info_;
 };
 
-// OpenCV's ApplyExifOrientation.
-void Orient(cv::Mat& image, int orientation) {
-  if (orientation >= 5 && orientation <= 8) cv::transpose(image, image);
-  switch (orientation) {
-    case 2: case 6: cv::flip(image, image, 1); break;
-    case 3: case 7: cv::flip(image, image, -1); break;
-    case 4: case 8: cv::flip(image, image, 0); break;
-    default: break;
-  }
-}
-
 [[noreturn]] void Fail(const std::string& file, const Source& source) {
   throw DataError(file, std::string("cannot decode PNG: ") +
                             (source.error[0] ? source.error : "libpng failed"));
 }
 
 }  // namespace
-
-int ExifOrientation(const unsigned char* exif, std::size_t size) {
-  // TIFF: "II" or "MM", 42, the offset of the first IFD; an IFD is a count
-  // and 12-byte entries: tag, type, count, value.
-  if (size < 8) return 1;
-  const bool big = exif[0] == 'M' && exif[1] == 'M';
-  if (!big && !(exif[0] == 'I' && exif[1] == 'I')) return 1;
-  const auto u16 = [&](std::size_t at) {
-    return big ? (exif[at] << 8) | exif[at + 1] : (exif[at + 1] << 8) | exif[at];
-  };
-  const auto u32 = [&](std::size_t at) {
-    return big ? BigEndian32(exif + at)
-               : (uint32_t{exif[at + 3]} << 24) | (uint32_t{exif[at + 2]} << 16) |
-                     (uint32_t{exif[at + 1]} << 8) | exif[at];
-  };
-  if (u16(2) != 42) return 1;
-  const uint32_t ifd = u32(4);
-  if (ifd > size || size - ifd < 2) return 1;
-  const int entries = u16(ifd);
-  for (int i = 0; i < entries; ++i) {
-    const std::size_t at = std::size_t{ifd} + 2 + 12 * static_cast<std::size_t>(i);
-    if (at + 12 > size) return 1;
-    if (u16(at) == 0x0112) {
-      const int value = u16(at + 8);
-      return u16(at + 2) == 3 && value >= 1 && value <= 8 ? value : 1;
-    }
-  }
-  return 1;
-}
 
 std::string PngStructureProblem(const unsigned char* data, std::size_t size) {
   if (size < sizeof kSignature || std::memcmp(data, kSignature, sizeof kSignature) != 0) {
@@ -298,7 +259,7 @@ cv::Mat DecodePng(const unsigned char* data,
                   image.cols * image.elemSize())) {
     Fail(file, source);
   }
-  Orient(image, orientation);
+  ApplyExifOrientation(image, orientation);
   return image;
 }
 

@@ -34,10 +34,6 @@ cv::Mat DecodePng(const unsigned char* data,
                   const std::string& file,
                   int64_t max_pixels);
 
-// The orientation (1 to 8, TIFF's) an Exif block gives, 1 when it gives
-// none or is malformed.
-int ExifOrientation(const unsigned char* exif, std::size_t size);
-
 // Why `data` is not a structurally sound PNG, or "" when it is: the
 // signature, IHDR as the first chunk, each chunk's length within the file
 // and the PNG limit of 2^31 - 1, chunk types of four letters, and an IEND

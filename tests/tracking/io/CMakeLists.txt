@@ -4,6 +4,7 @@ foreach(name
     depth_codec
     frame_cache
     frame_loader
+    jpeg_decoder
     json_file
     png_decoder
     ptb_format
@@ -15,5 +16,6 @@ foreach(name
   rgbd_test(NAME tracking_io_${name}_test SOURCES ${name}_test.cc
             LIBS rgbd_tracking_io opencv_imgcodecs nlohmann_json::nlohmann_json)
 endforeach()
-# The decoder's test writes PNGs of every kind with libpng.
+# The decoders' tests write files of every kind with libpng and libjpeg.
 target_link_libraries(tracking_io_png_decoder_test PRIVATE PNG::PNG)
+target_link_libraries(tracking_io_jpeg_decoder_test PRIVATE JPEG::JPEG opencv_imgproc)
