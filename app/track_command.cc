@@ -31,7 +31,39 @@ struct TrackOptions {
   std::string out;
   std::string params;
   int threads = 1;
+  std::string init;     // "x,y,w,h"; empty: the sequence's
+  int init_frame = 0;
 };
+
+// --init's "x,y,w,h" (commas or spaces), as init.txt holds it.
+tracking::Box ParseInitOption(const std::string& text) {
+  std::string fields = text;
+  for (char& c : fields) {
+    if (c == ' ') c = ',';
+  }
+  std::vector<std::string> parts;
+  for (const std::string& part : tracking::SplitFields(fields, ',')) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  if (parts.size() != 4) {
+    throw CLI::ValidationError("--init", "expected x,y,w,h (four numbers), got \"" + text + "\"");
+  }
+  double v[4];
+  static const char* const kNames[] = {"x", "y", "w", "h"};
+  for (int i = 0; i < 4; ++i) {
+    try {
+      v[i] = tracking::ParseNumber(parts[static_cast<std::size_t>(i)], "--init", 0, kNames[i]);
+    } catch (const tracking::DataError& e) {
+      throw CLI::ValidationError("--init", e.message());
+    }
+  }
+  const tracking::Box box{v[0], v[1], v[2], v[3]};
+  if (!box.IsValid()) {
+    throw CLI::ValidationError("--init", "the box needs a positive width and height: \"" +
+                                             text + "\"");
+  }
+  return box;
+}
 
 // With --params: the named baseline variants with the file's values (each
 // variant's defaults overridden by the file), checked before any frame is
@@ -78,6 +110,12 @@ void Validate(const TrackOptions& options) {
     throw CLI::ValidationError(
         "--tracker", "--sequence takes one tracker; use --dataset for several");
   }
+  if (!options.dataset.empty() && (!options.init.empty() || options.init_frame != 0)) {
+    throw CLI::ValidationError("--init/--init-frame",
+                               "start one sequence (--sequence); a dataset's sequences "
+                               "start from their own init.txt");
+  }
+  if (!options.init.empty()) ParseInitOption(options.init);
 }
 
 int RunSequence(const TrackOptions& options) {
@@ -86,6 +124,8 @@ int RunSequence(const TrackOptions& options) {
   job.sequence_dir = options.sequence;
   job.results_file = options.out;
   job.create_tracker = TrackerFactoryFor(options);
+  job.start.frame = options.init_frame;
+  if (!options.init.empty()) job.start.box = ParseInitOption(options.init);
   ProgressBar bar("track " + job.tracker);
   const std::optional<tracking::TrackRun> run =
       tracking::TrackJob(job).Run([&bar](double fraction) {
@@ -147,7 +187,8 @@ void RegisterTrackCommand(CLI::App& app, Action& action) {
                       names)
       ->required()
       ->delimiter(',');
-  sub->add_option("--sequence", options->sequence, "A sequence folder (PTB format)");
+  sub->add_option("--sequence", options->sequence,
+                  "A sequence folder (PTB, TUM RGB-D or VOT-RGBD)");
   sub->add_option("--dataset",
                   options->dataset,
                   "A dataset folder: DIR/<seq>/ and DIR/manifest.json (or manifest.csv)");
@@ -167,6 +208,15 @@ void RegisterTrackCommand(CLI::App& app, Action& action) {
                   "With --dataset: sequences tracked in parallel (0: one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  sub->add_option("--init",
+                  options->init,
+                  "With --sequence: the box to start from, x,y,w,h in pixels (default: "
+                  "the sequence's init.txt, else its first ground-truth box)");
+  sub->add_option("--init-frame",
+                  options->init_frame,
+                  "With --sequence: the frame to start on (0-based); earlier frames get "
+                  "no box. Without --init, that frame's ground-truth box")
+      ->check(CLI::NonNegativeNumber);
   sub->callback([&action, options] {
     Validate(*options);
     action = [options] {

@@ -126,5 +126,55 @@ TEST_F(TrackCommandTest, BadInputIsOneMessageAndNonZeroExit) {
   EXPECT_NE(run.err.find("--dataset"), std::string::npos) << run.err;
 }
 
+// A TUM RGB-D recording has no ground truth: `track` starts from --init,
+// on --init-frame, or from an init.txt in the folder.
+TEST_F(TrackCommandTest, TumRecordingFromInitOption) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  const fs::path tum = data / "tum-sample";
+  const fs::path file = out_ / "tum.txt";
+  CommandRun run = Run("track --tracker kcf --sequence " + tum.string() + " --out " +
+                       file.string());
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("no init box"), std::string::npos) << run.err;
+
+  run = Run("track --tracker kcf --sequence " + tum.string() + " --out " + file.string() +
+            " --init 250,150,120,140 --init-frame 2");
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  const std::vector<tracking::TrackResult> results = tracking::ReadPtbResults(file);
+  ASSERT_EQ(results.size(), 17u);
+  EXPECT_FALSE(results[0].box);
+  EXPECT_FALSE(results[1].box);
+  ASSERT_TRUE(results[2].box);
+  EXPECT_EQ(*results[2].box, (tracking::Box{250, 150, 120, 140}));
+  EXPECT_TRUE(results[16].box);
+
+  run = Run("track --tracker kcf --sequence " + tum.string() + " --out " + file.string() +
+            " --init 250,150,120");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("--init: expected x,y,w,h (four numbers), got \"250,150,120\""),
+            std::string::npos)
+      << run.err;
+  run = Run("track --tracker kcf --sequence " + tum.string() + " --out " + file.string() +
+            " --init 250,150,120,x");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("--init"), std::string::npos) << run.err;
+  run = Run("track --tracker kcf --sequence " + tum.string() + " --out " + file.string() +
+            " --init 700,10,20,20");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("start box 700,10,20,20 does not overlap the 640x480 image"),
+            std::string::npos)
+      << run.err;
+  run = Run("track --tracker kcf --sequence " + tum.string() + " --out " + file.string() +
+            " --init 250,150,120,140 --init-frame 17");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("start frame 17 is not in the sequence (frames 0 to 16)"),
+            std::string::npos)
+      << run.err;
+  run = Run("track --tracker kcf --dataset " + Dataset().string() + " --out " +
+            (out_ / "r").string() + " --init-frame 2");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.err.find("start one sequence (--sequence)"), std::string::npos) << run.err;
+}
+
 }  // namespace
 }  // namespace rgbd

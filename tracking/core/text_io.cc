@@ -153,9 +153,13 @@ std::string ReadTextFile(const std::filesystem::path& file) {
   return text;
 }
 
+void StripByteOrderMark(std::string& text) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+}
+
 std::vector<std::string> ReadLines(const std::filesystem::path& file) {
   std::string text = ReadTextFile(file);
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  StripByteOrderMark(text);
   const std::size_t count =
       static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
       (!text.empty() && text.back() != '\n' ? 1 : 0);

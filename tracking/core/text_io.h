@@ -29,6 +29,10 @@ inline constexpr std::size_t kMaxTextLines = 4'000'000;
 // like /dev/zero never end), larger than kMaxTextFileBytes or unreadable.
 std::string ReadTextFile(const std::filesystem::path& file);
 
+// Removes a UTF-8 byte order mark from the start of `text`, if there is one
+// (Windows editors write it; no reader of this tool wants it).
+void StripByteOrderMark(std::string& text);
+
 // The lines of a text file, without line terminators ("\r\n" too) and without
 // a UTF-8 byte order mark. Throws DataError as ReadTextFile does, and when
 // there are more than kMaxTextLines.

@@ -70,7 +70,7 @@ ordered_json ParseJsonText(const std::string& text, const std::filesystem::path&
 
 ordered_json ReadJsonFile(const std::filesystem::path& file) {
   std::string text = ReadTextFile(file);
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  StripByteOrderMark(text);
   return ParseJsonText(text, file);
 }
 

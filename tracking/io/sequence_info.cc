@@ -4,6 +4,7 @@
 
 #include "tracking/core/data_error.h"
 #include "tracking/core/text_io.h"
+#include "tracking/io/frame_loader.h"
 #include "tracking/io/ptb_format.h"
 #include "tracking/io/tum_format.h"
 #include "tracking/io/vot_format.h"
@@ -31,16 +32,32 @@ std::string SequenceNameOf(const std::filesystem::path& dir) {
   return path.filename().string();
 }
 
+namespace {
+
+// init.txt, PTB's "x,y,w,h" line, gives the init box in every format (a TUM
+// recording has no ground truth to start from; in a VOT folder it wins over
+// the first ground-truth box, as in PTB).
+SequenceInfo WithInitFile(SequenceInfo info) {
+  const std::filesystem::path init = info.dir / "init.txt";
+  if (IsFile(init)) {
+    RequireInSequence(init, info.dir);
+    info.init_box = ReadPtbInit(init);
+  }
+  return info;
+}
+
+}  // namespace
+
 SequenceInfo ReadSequenceInfo(const std::filesystem::path& dir) {
   if (!IsFolder(dir)) throw DataError(dir.string(), "no such folder");
   if (IsFile(dir / "frames.json")) return ReadPtbSequence(dir);
   if (IsFile(dir / "associations.txt") ||
       (IsFile(dir / "rgb.txt") && IsFile(dir / "depth.txt"))) {
-    return ReadTumSequence(dir);
+    return WithInitFile(ReadTumSequence(dir));
   }
   if (IsFile(dir / "sequence") || (IsFolder(dir / "color") && IsFolder(dir / "depth") &&
                                    IsFile(dir / "groundtruth.txt"))) {
-    return ReadVotSequence(dir);
+    return WithInitFile(ReadVotSequence(dir));
   }
   // A PTB folder without its frames.json (as the published validation ground
   // truth comes) is the likeliest case; name the file that is missing.

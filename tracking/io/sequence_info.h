@@ -38,7 +38,8 @@ struct SequenceInfo {
   Intrinsics camera;
   std::vector<FrameFiles> frames;
 
-  // PTB's init.txt (or the first ground-truth box when there is none).
+  // init.txt (PTB's "x,y,w,h", read in every format), else the first
+  // ground-truth box; none for a TUM recording without init.txt.
   MaybeBox init_box;
   // One entry per frame from the first; may be shorter than `frames`, and is
   // empty when the sequence has no ground truth.
@@ -61,7 +62,7 @@ std::string SequenceNameOf(const std::filesystem::path& dir);
 // Reads the metadata of the sequence in `dir`, choosing the reader by what the
 // folder contains: frames.json (PTB), rgb.txt + depth.txt or associations.txt
 // (TUM), a `sequence` file or color/ + depth/ + groundtruth.txt (VOT-RGBD).
-// Throws DataError naming the file (and line) when the folder is none of
+// An init.txt gives the init box whatever the format. Throws DataError naming the file (and line) when the folder is none of
 // these or a file is malformed.
 SequenceInfo ReadSequenceInfo(const std::filesystem::path& dir);
 

@@ -42,6 +42,35 @@ Box InitBox(const SequenceInfo& info) {
                   "in its first frame");
 }
 
+Box StartBox(const SequenceInfo& info, const TrackStart& start) {
+  if (start.frame < 0 || start.frame >= info.Length()) {
+    throw std::invalid_argument("start frame " + std::to_string(start.frame) +
+                                " is not in the sequence (frames 0 to " +
+                                std::to_string(info.Length() - 1) + ")");
+  }
+  if (!start.box) {
+    if (start.frame == 0) return InitBox(info);
+    const auto index = static_cast<std::size_t>(start.frame);
+    if (index < info.ground_truth.size() && info.ground_truth[index] &&
+        info.ground_truth[index]->IsValid()) {
+      return *info.ground_truth[index];
+    }
+    throw DataError(info.dir.string(), "no ground-truth box on frame " +
+                                           std::to_string(start.frame) +
+                                           " to start from; give the box (track --init)");
+  }
+  const Box& box = *start.box;
+  const int width = info.camera.width;
+  const int height = info.camera.height;
+  if (!box.IsValid() || box.x >= width || box.y >= height || box.x + box.w <= 0 ||
+      box.y + box.h <= 0) {
+    throw std::invalid_argument("start box " + ToString(MaybeBox(box)) +
+                                " does not overlap the " + std::to_string(width) + "x" +
+                                std::to_string(height) + " image");
+  }
+  return box;
+}
+
 void ResetRunRandomness() {
   SeedThreadRand(1);
   cv::theRNG() = cv::RNG();
@@ -49,25 +78,27 @@ void ResetRunRandomness() {
 
 std::optional<TrackRun> RunTracker(Tracker& tracker,
                                    Sequence& sequence,
-                                   const ProgressCallback& progress) {
+                                   const ProgressCallback& progress,
+                                   const TrackStart& start) {
   TrackRun run;
   run.tracker = tracker.Name();
   run.sequence = sequence.Name();
   const int length = sequence.Length();
   if (length == 0) return run;
-  const Box init = InitBox(sequence.Info());
+  const Box init = StartBox(sequence.Info(), start);
   ResetRunRandomness();
-  tracker.Init(*sequence.Frame(0), init);
+  tracker.Init(*sequence.Frame(start.frame), init);
   run.results.reserve(length);
+  run.results.assign(static_cast<std::size_t>(start.frame), TrackResult{std::nullopt, 0.0});
   run.results.push_back({init, 1.0});
-  if (progress && !progress(1.0 / length)) return std::nullopt;
-  for (int i = 1; i < length; ++i) {
+  if (progress && !progress(static_cast<double>(start.frame + 1) / length)) return std::nullopt;
+  for (int i = start.frame + 1; i < length; ++i) {
     const std::shared_ptr<const RgbdFrame> frame = sequence.Frame(i);
-    const auto start = std::chrono::steady_clock::now();
+    const auto began = std::chrono::steady_clock::now();
     run.results.push_back(tracker.Update(*frame));
-    const auto stop = std::chrono::steady_clock::now();
+    const auto ended = std::chrono::steady_clock::now();
     run.timing.updates += 1;
-    run.timing.update_seconds += std::chrono::duration<double>(stop - start).count();
+    run.timing.update_seconds += std::chrono::duration<double>(ended - began).count();
     if (progress && !progress(static_cast<double>(i + 1) / length)) return std::nullopt;
   }
   return run;
@@ -84,7 +115,7 @@ std::optional<TrackRun> TrackJob::Run(const ProgressCallback& progress) const {
   // The tracker first: a misspelt name is reported before any file is read.
   std::unique_ptr<Tracker> tracker = Create(options_.create_tracker, options_.tracker);
   std::unique_ptr<Sequence> sequence = Sequence::Open(options_.sequence_dir);
-  std::optional<TrackRun> run = RunTracker(*tracker, *sequence, progress);
+  std::optional<TrackRun> run = RunTracker(*tracker, *sequence, progress, options_.start);
   if (run && !options_.results_file.empty()) {
     if (options_.results_file.has_parent_path()) {
       std::filesystem::create_directories(options_.results_file.parent_path());

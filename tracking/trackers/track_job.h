@@ -43,19 +43,38 @@ struct TrackRun {
 // sequence folder when there is none.
 Box InitBox(const SequenceInfo& info);
 
+// Where a run starts (`track --init-frame N --init x,y,w,h`): a recording
+// without ground truth or init.txt (a TUM one, say), or a target that comes
+// into view later.
+struct TrackStart {
+  // The frame the tracker is initialised on; the frames before it get no
+  // box, with confidence 0.
+  int frame = 0;
+  // The box there; none: InitBox on frame 0, the ground-truth box of
+  // `frame` otherwise.
+  std::optional<Box> box;
+};
+
+// The box of `start` for `info`. Throws std::invalid_argument when the frame
+// is not in the sequence or the box does not overlap the image, DataError
+// when no box is given and the sequence has none for that frame.
+Box StartBox(const SequenceInfo& info, const TrackStart& start);
+
 // OpenCV's legacy trackers draw from rand(), MIL from cv::theRNG(), both
 // one state per thread: RunTracker (and any loop that runs trackers as it
 // does) resets both before Init, so that a run's boxes do not depend on what
 // the worker tracked before.
 void ResetRunRandomness();
 
-// Runs `tracker` over `sequence` from its init box. `progress` is called
-// after each frame with the fraction done; returning false cancels and
-// RunTracker returns none. Throws DataError for an unreadable frame or a
-// missing init box, std::invalid_argument when the tracker refuses the box.
+// Runs `tracker` over `sequence` from `start` (by default its init box on
+// frame 0). `progress` is called after each frame with the fraction done;
+// returning false cancels and RunTracker returns none. Throws DataError for
+// an unreadable frame or a missing init box, std::invalid_argument for a bad
+// start (StartBox) or when the tracker refuses the box.
 std::optional<TrackRun> RunTracker(Tracker& tracker,
                                    Sequence& sequence,
-                                   const ProgressCallback& progress = {});
+                                   const ProgressCallback& progress = {},
+                                   const TrackStart& start = {});
 
 // Makes the tracker of a name (a tuned baseline, say); an empty factory
 // means CreateTracker. Its Name() names the results.
@@ -70,6 +89,8 @@ struct TrackJobOptions {
   std::filesystem::path results_file;
   // Empty: CreateTracker.
   TrackerFactory create_tracker;
+  // Frame 0 and the sequence's init box unless set.
+  TrackStart start;
 
   // Non-empty tracker and sequence_dir.
   bool Check() const;

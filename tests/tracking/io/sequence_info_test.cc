@@ -73,6 +73,29 @@ TEST(SequenceInfoTest, SequenceFileOrVotFoldersMeanVot) {
   EXPECT_EQ(info.ground_truth.size(), 1u);
 }
 
+// init.txt gives the init box in every format: a TUM recording has no
+// ground truth, and in a VOT folder it wins over the first ground-truth box.
+TEST(SequenceInfoTest, InitTxtGivesTheInitBoxInEveryFormat) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::filesystem::path tum = dir / "tum";
+  std::filesystem::copy(data / "tum-sample", tum, std::filesystem::copy_options::recursive);
+  EXPECT_FALSE(ReadSequenceInfo(tum).init_box);
+  WriteFile(tum / "init.txt", "250,150,120,140\n");
+  const SequenceInfo info = ReadSequenceInfo(tum);
+  ASSERT_TRUE(info.init_box);
+  EXPECT_EQ(*info.init_box, (Box{250, 150, 120, 140}));
+  WriteFile(tum / "init.txt", "250,150,0,140\n");
+  EXPECT_TRUE(Contains(DataErrorOf([&] { ReadSequenceInfo(tum); }),
+                       "init.txt:1: a box needs a positive width and height, not 0 x 140"));
+
+  WriteVotFrame(dir / "vot");
+  WriteFile(dir / "vot" / "groundtruth.txt", "1,2,3,4\n");
+  EXPECT_EQ(*ReadSequenceInfo(dir / "vot").init_box, (Box{1, 2, 3, 4}));
+  WriteFile(dir / "vot" / "init.txt", "5,6,7,8");
+  EXPECT_EQ(*ReadSequenceInfo(dir / "vot").init_box, (Box{5, 6, 7, 8}));
+}
+
 TEST(SequenceInfoTest, PtbGroundTruthWithoutFramesJsonNamesTheMissingFile) {
   RGBD_REQUIRE_SHARED_DATA(data);
   const std::string message =

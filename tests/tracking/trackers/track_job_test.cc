@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "tracking/core/data_error.h"
 #include "tracking/io/dataset.h"
 #include "tracking/io/ptb_format.h"
+#include "tracking/io/sequence_info.h"
 #include "tracking/synth/synth_scene.h"
 
 namespace rgbd::tracking {
@@ -143,6 +145,83 @@ TEST_F(TrackJobTest, NoInitBoxIsADataError) {
   } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find("no init box"), std::string::npos) << e.what();
   }
+}
+
+// --init-frame and --init: frames before the start get no box, the start
+// frame the given box, and the run from there is the run of a sequence that
+// begins there (the tracker sees the same frames from the same box).
+TEST_F(TrackJobTest, StartsOnAGivenFrameFromAGivenBox) {
+  const std::vector<MaybeBox> truth = ReadPtbGroundTruth(Sequence1() / "walk.txt");
+  ASSERT_TRUE(truth[3].has_value());
+  const Box box = *truth[3];
+  TrackJobOptions options;
+  options.tracker = "kcf";
+  options.sequence_dir = Sequence1();
+  options.start.frame = 3;
+  options.start.box = box;
+  const std::optional<TrackRun> run = TrackJob(options).Run();
+  ASSERT_TRUE(run);
+  ASSERT_EQ(run->results.size(), static_cast<std::size_t>(kFrames));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(run->results[static_cast<std::size_t>(i)].box) << i;
+    EXPECT_EQ(run->results[static_cast<std::size_t>(i)].confidence, 0.0);
+  }
+  ASSERT_TRUE(run->results[3].box);
+  EXPECT_EQ(*run->results[3].box, box);
+  EXPECT_EQ(run->timing.updates, kFrames - 4);
+  // Without a box the start frame's ground truth is taken.
+  options.start.box.reset();
+  const std::optional<TrackRun> from_truth = TrackJob(options).Run();
+  ASSERT_TRUE(from_truth);
+  for (int i = 3; i < kFrames; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    ASSERT_EQ(from_truth->results[k].box.has_value(), run->results[k].box.has_value()) << i;
+    if (run->results[k].box) {
+      EXPECT_EQ(*from_truth->results[k].box, *run->results[k].box) << i;
+    }
+  }
+  // The tracker really follows from there: a box on the target 4 frames on.
+  ASSERT_TRUE(run->results[7].box && truth[7]);
+  EXPECT_GT(Iou(*run->results[7].box, *truth[7]), 0.5);
+}
+
+TEST_F(TrackJobTest, BadStartsAreRefusedWithTheReason) {
+  const SequenceInfo info = ReadSequenceInfo(Sequence1());
+  const auto message = [&](const TrackStart& start) -> std::string {
+    try {
+      StartBox(info, start);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message({kFrames, std::nullopt}),
+            "start frame 8 is not in the sequence (frames 0 to 7)");
+  EXPECT_EQ(message({-1, std::nullopt}), "start frame -1 is not in the sequence (frames 0 to 7)");
+  EXPECT_EQ(message({0, Box{400, 10, 20, 20}}),
+            "start box 400,10,20,20 does not overlap the 320x240 image");
+  EXPECT_EQ(message({0, Box{-30, 10, 20, 20}}),
+            "start box -30,10,20,20 does not overlap the 320x240 image");
+  EXPECT_EQ(message({0, Box{-10, 10, 20, 20}}), "");  // partly in the image
+  EXPECT_EQ(StartBox(info, {}), InitBox(info));
+
+  // A frame without ground truth and no box given.
+  const fs::path copy = out_ / "walk";
+  fs::copy(Sequence1(), copy, fs::copy_options::recursive);
+  std::vector<MaybeBox> truth = ReadPtbGroundTruth(copy / "walk.txt");
+  truth[5].reset();
+  WritePtbGroundTruth(copy / "walk.txt", truth);
+  const std::string no_truth = [&] {
+    try {
+      StartBox(ReadSequenceInfo(copy), {5, std::nullopt});
+    } catch (const DataError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(no_truth.find("no ground-truth box on frame 5 to start from; give the box"),
+            std::string::npos)
+      << no_truth;
 }
 
 TEST_F(TrackJobTest, BatchWritesEveryTrackerAndSequence) {
