@@ -37,7 +37,8 @@ bool NonInteractive() {
 AnnotationController::AnnotationController(SequenceController* sequence, QObject* parent)
     : QObject(parent),
       sequence_(sequence),
-      tracker_name_(QSettings().value(kTrackerKey, "kcf").toString().toStdString()) {
+      tracker_name_(
+          QSettings().value(kTrackerKey, kDefaultProposer).toString().toStdString()) {
   connect(sequence_, &SequenceController::opened, this, &AnnotationController::OnOpened);
   connect(sequence_, &SequenceController::closed, this, &AnnotationController::OnClosed);
 }
@@ -57,6 +58,7 @@ const FrameAnnotation* AnnotationController::Current() const {
 
 void AnnotationController::SetTrackerName(const std::string& name) {
   tracker_name_ = name;
+  QSettings().setValue(kTrackerKey, QString::fromStdString(name));
   tracker_.reset();
   tracker_frame_ = -1;
 }

@@ -27,6 +27,14 @@ inline constexpr double kMinTrackConfidence = 0.3;
 // changes are announced by annotationChanged(). Edits are refused (return
 // false) while no session is open. Errors never escape: they come back as
 // false and the message of error().
+// The proposing tracker of a first run: the one of fewest corrections in
+// `rgbdtrack effort --accept 0.7`, chosen on the tune split (corrections per
+// 100 frames: CSRT 14.6, RGBDOcc 19.6, KCF 26.2) and reported on the test
+// split in the README. CSRT always proposes a box; the baseline, better on
+// success, gives none while it thinks the target occluded, and each of those
+// frames where the target is visible is a box to draw.
+inline constexpr const char* kDefaultProposer = "csrt";
+
 class AnnotationController : public QObject {
   Q_OBJECT
 
@@ -52,8 +60,8 @@ class AnnotationController : public QObject {
   // Replaces the default prompt (a QMessageBox, or "recover" without asking
   // when there is no one to ask: offscreen or under CI).
   void SetRecoveryPrompt(RecoveryPrompt prompt) { recovery_prompt_ = std::move(prompt); }
-  // The tracker for proposals ("kcf" unless the setting annotation/tracker
-  // names another).
+  // The tracker for proposals: kDefaultProposer unless the setting
+  // annotation/tracker names another. Setting it remembers it there.
   void SetTrackerName(const std::string& name);
   const std::string& trackerName() const { return tracker_name_; }
   // Replaces the tracker (tests use one that moves the box predictably);

@@ -28,6 +28,7 @@
 #include "tracking/core/logging.h"
 #include "tracking/synth/synth_suite.h"
 #include "tracking/trackers/depth_model.h"
+#include "tracking/trackers/tracker.h"
 #include "ui/annotation_controller.h"
 #include "ui/depth_histogram_panel.h"
 #include "ui/failure_inspector.h"
@@ -283,6 +284,22 @@ void MainWindow::BuildActions() {
   }
 
   QMenu* tracker = menuBar()->addMenu(tr("&Tracker"));
+  // Which tracker proposes the next frame's box; remembered in the settings.
+  QMenu* proposer = tracker->addMenu(tr("&Proposing Tracker"));
+  auto* proposers = new QActionGroup(proposer);
+  for (const std::string& name : tracking::TrackerNames()) {
+    QAction* action = proposer->addAction(QString::fromStdString(name));
+    action->setObjectName(QString::fromStdString("proposer_" + name));
+    action->setCheckable(true);
+    action->setChecked(name == annotation_->trackerName());
+    proposers->addAction(action);
+    connect(action, &QAction::triggered, this, [this, name] {
+      annotation_->SetTrackerName(name);
+      statusBar()->showMessage(tr("%1 proposes the boxes.").arg(QString::fromStdString(name)),
+                               3000);
+    });
+  }
+  tracker->addSeparator();
   inspector_->BuildActions(view, navigate, tracker);
   review_->BuildActions(annotate, view);
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTest>
@@ -11,6 +13,7 @@
 #include "tests/test_support.h"
 #include "tests/ui/ui_fixtures.h"
 #include "tracking/io/ptb_format.h"
+#include "ui/annotation_controller.h"
 #include "ui/frame_view.h"
 #include "ui/job_runner.h"
 #include "ui/key_map.h"
@@ -52,6 +55,31 @@ TEST_F(MainWindowTest, OpensASequenceAndStepsWithCvatKeys) {
   slider->setValue(1);
   EXPECT_EQ(window.controller()->index(), 1);
   EXPECT_TRUE(window.recentSequences().contains(QString::fromStdString(seq.string())));
+}
+
+// Tracker ▸ Proposing Tracker: CSRT on a first run (the fewest corrections
+// on the tune split), one checked entry per tracker, and the choice is
+// remembered for the next window.
+TEST_F(MainWindowTest, TheProposingTrackerIsChosenInTheMenuAndRemembered) {
+  QSettings().remove("annotation/tracker");
+  {
+    MainWindow first;
+    EXPECT_EQ(first.annotation()->trackerName(), "csrt");
+    auto* csrt = first.findChild<QAction*>("proposer_csrt");
+    auto* rgbdocc = first.findChild<QAction*>("proposer_rgbdocc");
+    ASSERT_NE(csrt, nullptr);
+    ASSERT_NE(rgbdocc, nullptr);
+    EXPECT_TRUE(csrt->isChecked());
+    EXPECT_FALSE(rgbdocc->isChecked());
+    rgbdocc->trigger();
+    EXPECT_EQ(first.annotation()->trackerName(), "rgbdocc");
+    EXPECT_TRUE(rgbdocc->isChecked());
+    EXPECT_FALSE(csrt->isChecked());
+  }
+  MainWindow second;
+  EXPECT_EQ(second.annotation()->trackerName(), "rgbdocc");
+  EXPECT_TRUE(second.findChild<QAction*>("proposer_rgbdocc")->isChecked());
+  QSettings().remove("annotation/tracker");
 }
 
 TEST_F(MainWindowTest, ABadFolderShowsTheReadersMessageAndKeepsTheSequence) {
