@@ -269,7 +269,9 @@ QByteArray ChartToSvg(QChart& chart, const QSize& size, const QString& title) {
   generator.setOutputDevice(&buffer);
   generator.setSize(size);
   generator.setViewBox(QRect(QPoint(0, 0), size));
-  generator.setTitle(title);
+  // QSvgGenerator writes the title into <title> as it is: a sequence named
+  // "<img src=x onerror=...>" would be markup in the report's inline SVG.
+  generator.setTitle(title.toHtmlEscaped());
   {
     QPainter painter(&generator);
     Paint(chart, painter, size);

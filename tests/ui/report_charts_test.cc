@@ -127,6 +127,11 @@ TEST_F(ReportChartsTest, RendersToPngAndSvg) {
   const QByteArray svg = ChartToSvg(*chart, QSize(400, 300), "plot");
   EXPECT_TRUE(svg.contains("<svg"));
   EXPECT_TRUE(svg.contains("exact"));
+  // A sequence's name is the title: markup in it stays text (the hostile
+  // input audit made the report run a folder's name as HTML).
+  const QByteArray hostile = ChartToSvg(*chart, QSize(400, 300), "<img src=x onerror=alert(1)>");
+  EXPECT_TRUE(hostile.contains("<title>&lt;img src=x onerror=alert(1)&gt;</title>")) << hostile.left(600).toStdString();
+  EXPECT_FALSE(hostile.contains("<img"));
 }
 
 }  // namespace

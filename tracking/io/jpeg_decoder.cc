@@ -34,10 +34,12 @@ struct ErrorManager {
   std::longjmp(errors->jump, 1);
 }
 
-// Warnings that leave the decoded pixels right.
+// Warnings that leave the decoded pixels right. Not "extraneous bytes
+// before marker": after scan data it means the entropy decoder stopped
+// before the data did, which damaged data does (a flipped byte in a scan).
 bool Harmless(int code) {
-  return code == JWRN_EXTRANEOUS_DATA || code == JWRN_JFIF_MAJOR ||
-         code == JWRN_ADOBE_XFORM || code == JWRN_BOGUS_ICC || code == JWRN_NOT_SEQUENTIAL;
+  return code == JWRN_JFIF_MAJOR || code == JWRN_ADOBE_XFORM || code == JWRN_BOGUS_ICC ||
+         code == JWRN_NOT_SEQUENTIAL;
 }
 
 // level < 0: a warning, which is damaged data unless Harmless; level > 0:

@@ -16,10 +16,11 @@ namespace rgbd::tracking {
 //    data: premature end of data segment" or "bad Huffman code" as a
 //    warning on stderr and fills the rest of the image in grey, which
 //    OpenCV returns as a good frame; here those warnings are a DataError
-//    naming the file. Warnings that leave the pixels right (extraneous bytes
-//    before a marker, an unknown JFIF revision or Adobe transform, a bad ICC
-//    marker, SOS parameters of a progressive file in a sequential one) are
-//    dropped, as the ones refused are, from stderr;
+//    naming the file, and so are extraneous bytes before a marker (left
+//    over when a damaged scan ends early). Warnings that leave the pixels
+//    right (an unknown JFIF revision or Adobe transform, a bad ICC marker,
+//    SOS parameters of a progressive file in a sequential one) are dropped,
+//    as the ones refused are, from stderr;
 //  - a progressive file may not have more than kMaxJpegScans scans (each
 //    scan of a hostile file can make the decoder walk the whole image);
 //  - only the Exif block is kept of the markers.

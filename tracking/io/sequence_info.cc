@@ -46,10 +46,30 @@ SequenceInfo WithInitFile(SequenceInfo info) {
   return info;
 }
 
+// Every file of the folder the readers may open by its name (the frames'
+// paths are checked as they are read): a symlink among them that leads out
+// of the folder is refused before anything is read, so that a sequence from
+// the internet cannot make the tool read, or quote in a message, a file of
+// the user's like /etc/passwd.
+void RequireMetadataInSequence(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::filesystem::path& path = it->path();
+    const std::string name = path.filename().string();
+    const std::string extension = path.extension().string();
+    const bool metadata = extension == ".txt" || extension == ".json" ||
+                          extension == ".tag" || extension == ".csv" ||
+                          extension == ".conf" || name == "sequence";
+    if (metadata && it->is_symlink(ec)) RequireInSequence(path, dir);
+  }
+}
+
 }  // namespace
 
 SequenceInfo ReadSequenceInfo(const std::filesystem::path& dir) {
   if (!IsFolder(dir)) throw DataError(dir.string(), "no such folder");
+  RequireMetadataInSequence(dir);
   if (IsFile(dir / "frames.json")) return ReadPtbSequence(dir);
   if (IsFile(dir / "associations.txt") ||
       (IsFile(dir / "rgb.txt") && IsFile(dir / "depth.txt"))) {

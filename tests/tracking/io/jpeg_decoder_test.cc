@@ -190,12 +190,12 @@ TEST(JpegDecoderTest, DamagedDataIsRefusedQuietlyNotFilledIn) {
       }
     }
   }
-  // One changed byte mostly changes a coefficient and decodes (532 of 600
-  // when written); the refusals are mostly files OpenCV returns as images
-  // (40 of 68).
-  EXPECT_GT(refused, 40);
-  EXPECT_GT(decoded, 300);
-  EXPECT_GT(filled_in_by_opencv, 20);
+  // About half of the one-byte changes only change coefficients and decode
+  // (306 of 600 when written); nearly all refusals are files OpenCV returns
+  // as images (266 of 294).
+  EXPECT_GT(refused, 200);
+  EXPECT_GT(decoded, 200);
+  EXPECT_GT(filled_in_by_opencv, 200);
 }
 
 TEST(JpegDecoderTest, TruncatedFileIsRefused) {

@@ -96,6 +96,29 @@ TEST(SequenceInfoTest, InitTxtGivesTheInitBoxInEveryFormat) {
   EXPECT_EQ(*ReadSequenceInfo(dir / "vot").init_box, (Box{5, 6, 7, 8}));
 }
 
+// The hostile input audit: init.txt, the ground truth or frames.json as a
+// symlink out of the folder was read, and its first line (root:x:0:0:...)
+// quoted in the error. Such a link is refused before anything is read.
+TEST(SequenceInfoTest, MetadataLinkedFromOutsideIsRefusedUnread) {
+  TempDir dir;
+  WriteFile(dir / "secret.txt", "root:x:0:0:root:/root:/bin/bash\n");
+  for (const std::string name : {"init.txt", "toy.txt", "frames.json", "attributes.json"}) {
+    const std::filesystem::path seq = dir / ("toy_" + std::to_string(name.size()));
+    WriteTestPtbSequence(seq / "toy", 2);
+    std::filesystem::remove(seq / "toy" / name);
+    std::filesystem::create_symlink(dir / "secret.txt", seq / "toy" / name);
+    const std::string message = DataErrorOf([&] { ReadSequenceInfo(seq / "toy"); });
+    EXPECT_TRUE(Contains(message, name + ": lies outside the sequence folder")) << message;
+    EXPECT_FALSE(Contains(message, "root:x")) << message;
+  }
+  // A link inside the folder is fine.
+  WriteTestPtbSequence(dir / "inside", 2);
+  std::filesystem::remove(dir / "inside" / "init.txt");
+  WriteFile(dir / "inside" / "init_real.txt", "1,2,3,4\n");
+  std::filesystem::create_symlink("init_real.txt", dir / "inside" / "init.txt");
+  EXPECT_EQ(*ReadSequenceInfo(dir / "inside").init_box, (Box{1, 2, 3, 4}));
+}
+
 TEST(SequenceInfoTest, PtbGroundTruthWithoutFramesJsonNamesTheMissingFile) {
   RGBD_REQUIRE_SHARED_DATA(data);
   const std::string message =
