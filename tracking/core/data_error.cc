@@ -19,10 +19,11 @@ std::size_t Utf8Length(const std::string& text, std::size_t i) {
 }
 
 // `text` as it can be shown on a terminal or in a dialog: control bytes, NUL
-// and bytes that are not UTF-8 as \xNN (\n, \r, \t by name), at most
-// `limit` bytes with the rest counted. Messages quote what a file holds, and
-// a hostile file may hold anything: a NUL would cut the message short, a
-// newline forge a line, a 1 MB field fill the screen.
+// and bytes that are not UTF-8 as \xNN (\r and \t by name; newlines are
+// kept, as messages list files on lines of their own), at most `limit` bytes
+// with the rest counted. Messages quote what a file holds, and a hostile file
+// may hold anything: a NUL would cut the message short, an escape sequence
+// drive the terminal, a 1 MB field fill the screen.
 std::string Printable(const std::string& text, std::size_t limit) {
   std::string out;
   std::size_t i = 0;
@@ -31,7 +32,7 @@ std::string Printable(const std::string& text, std::size_t limit) {
     if (c >= 0x20 && c < 0x7F) {
       out += static_cast<char>(c);
     } else if (c == '\n') {
-      out += "\\n";
+      out += '\n';  // messages list files on lines of their own
     } else if (c == '\r') {
       out += "\\r";
     } else if (c == '\t') {

@@ -9,8 +9,9 @@ namespace rgbd::tracking {
 // always names the file, and the 1-based line for text files, so that a user
 // can find and fix the problem. Readers throw it; commands and the GUI catch it
 // and show what() to the user. What a message quotes from a file is shown
-// printable: control bytes, NUL and bytes that are not UTF-8 as \xNN (\n,
-// \r, \t by name), the message cut at 1,200 bytes and the file's name at 400.
+// printable: control bytes but newlines, NUL and bytes that are not UTF-8 as
+// \xNN (\r, \t by name), the message cut at 1,200 bytes and the file's name
+// at 400.
 class DataError : public std::runtime_error {
  public:
   // `line` is 0 when the problem is not tied to one line of a text file.

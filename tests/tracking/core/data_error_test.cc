@@ -15,14 +15,15 @@ TEST(DataErrorTest, MessageNamesFileAndLine) {
   EXPECT_EQ(error.message(), "expected 4 fields");
 }
 
-// A hostile file's bytes quoted in a message: a NUL must not cut it, a
-// newline not forge a line, binary not reach the terminal, a 1 MB field not
-// fill it; UTF-8 stays as it is.
+// A hostile file's bytes quoted in a message: a NUL must not cut it, binary
+// (an escape sequence) not reach the terminal, a 1 MB field not fill it;
+// UTF-8 stays as it is.
 TEST(DataErrorTest, QuotedBytesArePrintableAndBounded) {
   const DataError nul("a.txt", 2, std::string("\"rgb/\0x\" is not a file", 22));
   EXPECT_STREQ(nul.what(), "a.txt:2: \"rgb/\\x00x\" is not a file");
-  const DataError lines("m.json", "\"x\nrgbdtrack: error: forged\" is not a folder name");
-  EXPECT_EQ(lines.message(), "\"x\\nrgbdtrack: error: forged\" is not a folder name");
+  // Newlines stay: messages list files on lines of their own.
+  const DataError lines("r", "2 results files not found:\n  r/a.txt\n  r/b.txt\r");
+  EXPECT_EQ(lines.message(), "2 results files not found:\n  r/a.txt\n  r/b.txt\\r");
   const DataError binary("b.csv", 1, "\"\x1B[2J\xFF\xFE\" is not a name");
   EXPECT_STREQ(binary.what(), "b.csv:1: \"\\x1B[2J\\xFF\\xFE\" is not a name");
   const DataError utf8("é.txt", 1, "\"Zürich 東京\" is not a number");
