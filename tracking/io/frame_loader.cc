@@ -1,7 +1,6 @@
 #include "tracking/io/frame_loader.h"
 
 #include <algorithm>
-#include <array>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -23,16 +22,11 @@ namespace {
 
 using Bytes = std::vector<uchar>;
 
-constexpr std::array<uchar, 8> kPngSignature = {
-    0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-
 bool StartsWith(const Bytes& bytes, const uchar* prefix, std::size_t n) {
   return bytes.size() >= n && std::equal(prefix, prefix + n, bytes.begin());
 }
 
-bool IsPng(const Bytes& bytes) {
-  return StartsWith(bytes, kPngSignature.data(), kPngSignature.size());
-}
+bool IsPng(const Bytes& bytes) { return HasPngSignature(bytes.data(), bytes.size()); }
 
 bool EndsWith(const Bytes& bytes, std::size_t size, const uchar* suffix, std::size_t n) {
   return size >= n && std::equal(suffix, suffix + n, bytes.begin() + (size - n));

@@ -177,8 +177,12 @@ class ReadStruct {
 
 }  // namespace
 
+bool HasPngSignature(const unsigned char* data, std::size_t size) {
+  return size >= sizeof kSignature && std::memcmp(data, kSignature, sizeof kSignature) == 0;
+}
+
 std::string PngStructureProblem(const unsigned char* data, std::size_t size) {
-  if (size < sizeof kSignature || std::memcmp(data, kSignature, sizeof kSignature) != 0) {
+  if (!HasPngSignature(data, size)) {
     return "not a PNG file: no PNG signature";
   }
   std::size_t at = sizeof kSignature;

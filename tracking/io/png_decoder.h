@@ -34,6 +34,9 @@ cv::Mat DecodePng(const unsigned char* data,
                   const std::string& file,
                   int64_t max_pixels);
 
+// Whether `data` starts with the PNG signature.
+bool HasPngSignature(const unsigned char* data, std::size_t size);
+
 // Why `data` is not a structurally sound PNG, or "" when it is: the
 // signature, IHDR as the first chunk, each chunk's length within the file
 // and the PNG limit of 2^31 - 1, chunk types of four letters, and an IEND
