@@ -117,6 +117,31 @@ std::filesystem::path ResolveInFolder(const std::filesystem::path& dir,
   return file;
 }
 
+FolderResolver::FolderResolver(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+std::filesystem::path FolderResolver::Resolve(const std::string& name,
+                                              const std::filesystem::path& list,
+                                              int line) {
+  const std::filesystem::path relative(name);
+  bool simple = !relative.is_absolute() && !relative.has_root_name() &&
+                name.find('\0') == std::string::npos;
+  for (const auto& part : relative) simple = simple && part != "..";
+  if (!simple) return ResolveInFolder(dir_, name, list, line);
+  const std::filesystem::path file = dir_ / relative;
+  const std::string parent = relative.parent_path().string();
+  auto known = parent_inside_.find(parent);
+  if (known == parent_inside_.end()) {
+    known = parent_inside_.emplace(parent, IsInsideFolder(dir_ / parent, dir_)).first;
+  }
+  std::error_code ec;
+  // Inside a folder that resolves inside dir_, only the name itself can
+  // lead out, as a symlink.
+  if (!known->second || std::filesystem::is_symlink(file, ec)) {
+    return ResolveInFolder(dir_, name, list, line);
+  }
+  return file;
+}
+
 bool IsPlainName(const std::string& name) {
   return !name.empty() && name != "." && name != ".." &&
          name.find_first_of(std::string("/\\\0", 3)) == std::string::npos;
@@ -169,6 +194,7 @@ std::vector<std::string> ReadLines(const std::filesystem::path& file) {
   }
 
   std::vector<std::string> lines;
+  lines.reserve(count);
   std::size_t start = 0;
   while (start < text.size()) {
     std::size_t end = text.find('\n', start);
@@ -195,15 +221,20 @@ std::vector<std::string> ReadFrameLines(const std::filesystem::path& file) {
   return lines;
 }
 
-std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file) {
-  const std::vector<std::string> lines = ReadLines(file);
+std::vector<NumberedLine> DataLines(std::vector<std::string> lines) {
   std::vector<NumberedLine> data;
+  data.reserve(lines.size());
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::string text = Trim(lines[i]);
+    std::string().swap(lines[i]);  // one copy of the file's lines at a time
     if (text.empty() || text[0] == '#') continue;
     data.push_back({static_cast<int>(i + 1), std::move(text)});
   }
   return data;
+}
+
+std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file) {
+  return DataLines(ReadLines(file));
 }
 
 std::string ToLower(std::string text) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,13 @@ namespace rgbd::tracking {
 // (lists, ground truth, JSON, annotations, journals): a text file is refused
 // when larger than kMaxTextFileBytes or, read as lines, when it has more than
 // kMaxTextLines; a bigger one is not data of this tool but a file meant to
-// exhaust memory (a line is ~32 bytes of bookkeeping however short: 256 MB of
-// newlines would need 8 GB). 4 million lines are 37 hours of 30 Hz frames.
-inline constexpr std::uintmax_t kMaxTextFileBytes = 256u << 20;
-inline constexpr std::size_t kMaxTextLines = 4'000'000;
+// exhaust memory. What a reader keeps of a file is a few times its size (the
+// text, its lines, ~32 bytes of bookkeeping a line however short, the parsed
+// rows): 64 MB and a million lines keep every command under ~0.5 GB, where
+// a 200 MB manifest took 2.3 GB. A million lines are 9 hours of 30 Hz
+// frames; the biggest file this tool writes for 100 sequences is 0.4 MB.
+inline constexpr std::uintmax_t kMaxTextFileBytes = 64u << 20;
+inline constexpr std::size_t kMaxTextLines = 1'000'000;
 
 // The bytes of a text file as they are. Throws DataError naming the file when
 // it is missing, a folder, not a regular file (a FIFO would block, a device
@@ -53,6 +57,8 @@ struct NumberedLine {
 // The lines of a list or key=value file (TUM lists, VOT `sequence`, camera
 // files), trimmed, with blank lines and '#' comments left out.
 std::vector<NumberedLine> ReadDataLines(const std::filesystem::path& file);
+// The same for lines already read (ReadLines' result, consumed).
+std::vector<NumberedLine> DataLines(std::vector<std::string> lines);
 
 // Splits `line` at `separator` (or at runs of whitespace when separator is
 // ' '), trimming spaces around each field. A blank line has no fields.
@@ -133,6 +139,22 @@ std::filesystem::path ResolveInFolder(const std::filesystem::path& dir,
                                       const std::string& name,
                                       const std::filesystem::path& list,
                                       int line);
+
+// ResolveInFolder for the many names of one list (a TUM list of thousands of
+// frames), at a fraction of its cost: the folder and each subfolder named
+// are resolved once, and a name then costs one lstat unless it holds ".." or
+// is a symlink, which are resolved in full. Same results and errors.
+class FolderResolver {
+ public:
+  explicit FolderResolver(std::filesystem::path dir);
+  std::filesystem::path Resolve(const std::string& name,
+                                const std::filesystem::path& list,
+                                int line);
+
+ private:
+  std::filesystem::path dir_;
+  std::map<std::string, bool> parent_inside_;  // subfolder (as named) -> inside dir_
+};
 
 // Whether `name` can be used as one component of a path that is written or
 // read (a sequence name from a manifest): not empty, not "." or "..", no '/',

@@ -50,6 +50,19 @@ void AddCategory(const std::string& word,
   }
 }
 
+// A dataset lists at most this many sequences (the PTB benchmark has 100):
+// more is a file meant to exhaust memory and time, each name being a folder
+// to look at.
+constexpr std::size_t kMaxSequences = 100'000;
+
+void CheckSequenceCount(std::size_t count, const std::filesystem::path& file, int line = 0) {
+  if (count <= kMaxSequences) return;
+  const std::string what = "more than " + std::to_string(kMaxSequences) +
+                           " sequences, more than a dataset of this tool may list; refused";
+  if (line > 0) throw DataError(file.string(), line, what);
+  throw DataError(file.string(), what);
+}
+
 std::vector<ManifestEntry> ReadJsonManifest(const std::filesystem::path& file,
                                             const std::vector<std::string>& lines) {
   std::string text;
@@ -63,6 +76,7 @@ std::vector<ManifestEntry> ReadJsonManifest(const std::filesystem::path& file,
   std::vector<ManifestEntry> entries;
   std::set<std::string> warned;
   const ordered_json& sequences = doc["sequences"];
+  CheckSequenceCount(sequences.size(), file);
   for (std::size_t i = 0; i < sequences.size(); ++i) {
     const ordered_json& item = sequences[i];
     const std::string where = "sequences[" + std::to_string(i) + "]: ";
@@ -89,15 +103,17 @@ std::vector<ManifestEntry> ReadJsonManifest(const std::filesystem::path& file,
   return entries;
 }
 
-std::vector<ManifestEntry> ReadCsvManifest(const std::filesystem::path& file) {
+std::vector<ManifestEntry> ReadCsvManifest(const std::filesystem::path& file,
+                                           std::vector<std::string> lines) {
   std::vector<ManifestEntry> entries;
   std::set<std::string> warned;
   bool first = true;
-  for (const NumberedLine& line : ReadDataLines(file)) {
+  for (const NumberedLine& line : DataLines(std::move(lines))) {
     const std::vector<std::string> fields = SplitFields(line.text, ',');
     const bool header = first && ToLower(fields.front()) == "name";
     first = false;
     if (header) continue;
+    CheckSequenceCount(entries.size() + 1, file, line.number);
     ManifestEntry entry;
     entry.name = fields.front();
     if (entry.name.empty())
@@ -180,9 +196,10 @@ std::string NormalizeCategory(const std::string& word) {
 }
 
 std::vector<ManifestEntry> ReadManifest(const std::filesystem::path& file) {
-  const std::vector<std::string> lines = ReadLines(file);
-  std::vector<ManifestEntry> entries =
-      IsJson(file, lines) ? ReadJsonManifest(file, lines) : ReadCsvManifest(file);
+  std::vector<std::string> lines = ReadLines(file);
+  std::vector<ManifestEntry> entries = IsJson(file, lines)
+                                           ? ReadJsonManifest(file, lines)
+                                           : ReadCsvManifest(file, std::move(lines));
   CheckNames(entries, file);
   return entries;
 }
@@ -232,6 +249,7 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
   } else if (IsFile(dir / "list.txt")) {
     from_listing = true;
     for (const NumberedLine& line : ReadDataLines(dir / "list.txt")) {
+      CheckSequenceCount(entries.size() + 1, dir / "list.txt", line.number);
       entries.push_back({line.text, {}});
     }
     CheckNames(entries, dir / "list.txt");

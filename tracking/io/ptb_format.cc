@@ -124,6 +124,11 @@ void ReadFramesJson(const std::filesystem::path& dir, SequenceInfo* info) {
   if (!doc.is_object()) throw DataError(file.string(), "expected a JSON object");
   const int64_t length = RequireInteger(RequireKey(doc, "length", file), "length", file);
   if (length < 0) throw DataError(file.string(), "length must not be negative");
+  if (length > kMaxSequenceFrames) {
+    throw DataError(file.string(), "length " + std::to_string(length) + " is more than the " +
+                                       std::to_string(kMaxSequenceFrames) +
+                                       " frames a sequence may have; refused");
+  }
   ReadK(doc, file, &info->camera);
   ReadImageSize(doc, file, &info->camera);
   const auto image_ts = RequireIntegerArray(doc, "imageTimestamp", length, file);

@@ -28,6 +28,13 @@ struct FrameFiles {
   int64_t depth_timestamp_us = 0;
 };
 
+// The most frames a sequence may have: 1.9 hours at 30 Hz (the longest
+// VOT-RGBD and TUM recordings have ~20,000). A list of more is refused by
+// every reader before its frames are looked for: what a reader keeps of a
+// frame while it reads its list is ~1 KB, and a million-line TUM list took
+// 1 GB.
+inline constexpr int kMaxSequenceFrames = 200'000;
+
 // Everything known about a sequence except its pixels: cheap to read, so
 // that a 10,000-frame sequence opens at once.
 struct SequenceInfo {

@@ -101,6 +101,13 @@ Intrinsics ReadTumCamera(const std::filesystem::path& file) {
   return camera;
 }
 
+void CheckFrameCount(std::size_t count, const std::filesystem::path& file, int line) {
+  if (count <= static_cast<std::size_t>(kMaxSequenceFrames)) return;
+  throw DataError(file.string(), line,
+                  "more than " + std::to_string(kMaxSequenceFrames) +
+                      " frames, more than a sequence may have; refused");
+}
+
 // Drops the pairs whose images are not on disk: published samples and
 // partial downloads list more frames than they hold.
 std::vector<TumPair> KeepPresent(const std::filesystem::path& dir,
@@ -146,12 +153,14 @@ Intrinsics TumFreiburg1Intrinsics() {
 
 std::vector<TumEntry> ReadTumList(const std::filesystem::path& file) {
   std::vector<TumEntry> entries;
+  FolderResolver folder(file.parent_path());
   for (const NumberedLine& line : ReadDataLines(file)) {
     const std::vector<std::string> fields = SplitFields(line.text, ' ');
     if (fields.size() < 2) {
       throw DataError(file.string(), line.number, "expected \"timestamp filename\"");
     }
-    ResolveInFolder(file.parent_path(), fields[1], file, line.number);
+    CheckFrameCount(entries.size() + 1, file, line.number);
+    folder.Resolve(fields[1], file, line.number);
     entries.push_back({ParseTimestampUs(fields[0], file, line.number), fields[1]});
   }
   return entries;
@@ -204,15 +213,17 @@ std::vector<TumPair> ReadTumAssociations(const std::filesystem::path& file) {
   std::vector<TumPair> pairs;
   bool decided = false;
   bool depth_first = false;
+  FolderResolver folder(file.parent_path());
   for (const NumberedLine& line : ReadDataLines(file)) {
     const std::vector<std::string> fields = SplitFields(line.text, ' ');
     if (fields.size() < 4) {
       throw DataError(
           file.string(), line.number, "expected \"timestamp file timestamp file\"");
     }
+    CheckFrameCount(pairs.size() + 1, file, line.number);
     // Before DepthComesFirst opens them.
     for (const std::string* name : {&fields[1], &fields[3]}) {
-      ResolveInFolder(file.parent_path(), *name, file, line.number);
+      folder.Resolve(*name, file, line.number);
     }
     if (!decided) {
       depth_first = DepthComesFirst(fields[1], fields[3], file, line.number);

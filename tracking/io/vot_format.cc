@@ -128,6 +128,10 @@ std::vector<FrameFiles> ListFrames(const std::filesystem::path& dir,
       *missing = IsFile(frame.color) ? frame.depth : frame.color;
       break;
     }
+    if (n > kMaxSequenceFrames) {
+      throw DataError(dir.string(), "more than " + std::to_string(kMaxSequenceFrames) +
+                                        " frames, more than a sequence may have; refused");
+    }
     frames.push_back(std::move(frame));
   }
   return frames;

@@ -70,13 +70,13 @@ TEST(TextIoTest, ReadLinesRefusesAFileOverTheSizeLimit) {
   WriteFile(dir / "huge.txt", "1,2,3,4\n");
   std::filesystem::resize_file(dir / "huge.txt", kMaxTextFileBytes + 1);
   const std::string message = DataErrorOf([&] { ReadLines(dir / "huge.txt"); });
-  EXPECT_NE(message.find("huge.txt: 256 MB, more than the 256 MB"), std::string::npos)
+  EXPECT_NE(message.find("huge.txt: 64 MB, more than the 64 MB"), std::string::npos)
       << message;
   std::filesystem::resize_file(dir / "huge.txt", 100);
   EXPECT_EQ(ReadLines(dir / "huge.txt").size(), 2u);  // "1,2,3,4" and the NUL bytes
 }
 
-// Four million newlines are 4 MB on disk but would take 128 MB as lines; one
+// A million newlines are 1 MB on disk but would take 32 MB as lines; one
 // more than the limit is refused, the limit itself is read.
 TEST(TextIoTest, ReadLinesRefusesMoreLinesThanTheLimit) {
   TempDir dir;
@@ -84,7 +84,7 @@ TEST(TextIoTest, ReadLinesRefusesMoreLinesThanTheLimit) {
   EXPECT_EQ(ReadLines(dir / "at_limit.txt").size(), kMaxTextLines);
   WriteFile(dir / "over.txt", std::string(kMaxTextLines, '\n') + "x");
   const std::string message = DataErrorOf([&] { ReadLines(dir / "over.txt"); });
-  EXPECT_NE(message.find("over.txt: more than 4000000 lines"), std::string::npos) << message;
+  EXPECT_NE(message.find("over.txt: more than 1000000 lines"), std::string::npos) << message;
 }
 
 TEST(TextIoTest, ReadTextFileKeepsTheBytesAsTheyAre) {
@@ -124,6 +124,46 @@ TEST(TextIoTest, PathsFromASequenceStayInsideIt) {
   std::filesystem::create_directory_symlink(outside.path(), seq / "out");
   EXPECT_FALSE(IsInsideFolder(seq / "out" / "decoy.png", seq));
   EXPECT_TRUE(IsInsideFolder(seq / "rgb" / "new.png", seq / "rgb" / ".." / ""));
+}
+
+// The resolver of long lists gives ResolveInFolder's answers: a plain name,
+// a subfolder that is a symlink inside or outside, a file that is a symlink
+// out, "..", an absolute path.
+TEST(TextIoTest, FolderResolverAgreesWithResolveInFolder) {
+  TempDir outside;
+  WriteFile(outside / "decoy.png", "x");
+  TempDir dir;
+  const auto seq = dir / "seq";
+  std::filesystem::create_directories(seq / "rgb");
+  std::filesystem::create_directory_symlink(seq / "rgb", seq / "frames");
+  std::filesystem::create_directory_symlink(outside.path(), seq / "out");
+  std::filesystem::create_symlink(outside / "decoy.png", seq / "rgb" / "3.png");
+  std::filesystem::create_symlink(seq / "rgb" / "1.png", seq / "rgb" / "4.png");
+  WriteFile(seq / "rgb" / "1.png", "x");
+  FolderResolver resolver(seq);
+  int checked = 0;  // refused names
+  for (int pass = 0; pass < 2; ++pass) {  // the second from the resolver's cache
+    for (const std::string& name :
+         {std::string("rgb/1.png"), std::string("rgb/2.png"), std::string("frames/1.png"),
+          std::string("out/decoy.png"), std::string("rgb/3.png"), std::string("rgb/4.png"),
+          std::string("rgb/../1.png"), std::string("../x.png"), std::string("top.png"),
+          (outside / "decoy.png").string()}) {
+      std::string expected, got;
+      try {
+        expected = ResolveInFolder(seq, name, seq / "rgb.txt", 3).string();
+      } catch (const DataError& e) {
+        expected = std::string("error: ") + e.what();
+      }
+      try {
+        got = resolver.Resolve(name, seq / "rgb.txt", 3).string();
+      } catch (const DataError& e) {
+        got = std::string("error: ") + e.what();
+      }
+      EXPECT_EQ(got, expected) << name;
+      checked += got.rfind("error: ", 0) == 0 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(checked, 2 * 4);  // out/decoy.png, rgb/3.png, ../x.png and the absolute path
 }
 
 TEST(TextIoTest, RowMessagesAreShortAndSayAtLeastForNoUpperLimit) {

@@ -84,6 +84,31 @@ TEST(DatasetTest, RejectsBadJsonManifests) {
   ExpectDataError([&] { ReadManifest(dir / "words.json"); }, "words.json");
 }
 
+// A manifest or list of more sequences than a dataset may have is refused
+// at the first line past the limit (a 200 MB manifest took 2.3 GB).
+TEST(DatasetTest, ManifestsOfMoreSequencesThanTheLimitAreRefused) {
+  test::TempDir dir;
+  std::string csv = "name,categories\n", list, json = "{\"sequences\": [";
+  for (int i = 0; i <= 100000; ++i) {
+    const std::string name = "s" + std::to_string(i);
+    csv += name + ",human\n";
+    list += name + "\n";
+    json += std::string(i ? "," : "") + "{\"name\": \"" + name + "\"}";
+  }
+  test::WriteFile(dir / "manifest.csv", csv);
+  ExpectDataError([&] { ReadManifest(dir / "manifest.csv"); }, "manifest.csv", 100002);
+  test::WriteFile(dir / "manifest.json", json + "]}");
+  ExpectDataError([&] { ReadManifest(dir / "manifest.json"); }, "manifest.json");
+  std::filesystem::remove(dir / "manifest.csv");
+  std::filesystem::remove(dir / "manifest.json");
+  test::WriteFile(dir / "list.txt", list);
+  ExpectDataError([&] { ReadDataset(dir.path()); }, "list.txt", 100001);
+  // At the limit the manifest is read.
+  csv.erase(csv.rfind('\n', csv.size() - 2) + 1);
+  test::WriteFile(dir / "manifest.csv", csv);
+  EXPECT_EQ(ReadManifest(dir / "manifest.csv").size(), 100000u);
+}
+
 TEST(DatasetTest, ReadsACsvManifest) {
   test::TempDir dir;
   test::WriteFile(dir / "manifest.csv",

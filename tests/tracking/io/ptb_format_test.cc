@@ -446,6 +446,12 @@ TEST_F(PtbBadInputTest, ArraysThatDisagreeWithLength) {
   message = ErrorWithFramesJson(doc);
   EXPECT_TRUE(Contains(message, "frames.json:")) << message;
   EXPECT_TRUE(Contains(message, "but length is 2")) << message;
+  // A length past the frame limit is refused before the arrays are read.
+  doc = doc_;
+  doc["length"] = kMaxSequenceFrames + 1;
+  message = ErrorWithFramesJson(doc);
+  EXPECT_TRUE(Contains(message, "frames.json: length 200001 is more than the 200000 frames"))
+      << message;
 }
 
 TEST_F(PtbBadInputTest, WrongTypes) {

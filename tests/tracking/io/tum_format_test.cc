@@ -283,6 +283,35 @@ TEST(TumFormatTest, ListEntriesOutsideTheSequenceFolderAreRefused) {
   EXPECT_TRUE(Contains(message, "is not a path inside the sequence folder")) << message;
 }
 
+// A list of more frames than a sequence may have is refused at the first
+// line past the limit, before any image is looked for (a million lines took
+// 1 GB and two minutes).
+TEST(TumFormatTest, ListsOfMoreFramesThanTheLimitAreRefused) {
+  TempDir dir;
+  std::string list;
+  for (int i = 0; i <= kMaxSequenceFrames; ++i) list += std::to_string(i) + ".0 rgb/1.png\n";
+  WriteFile(dir / "rgb.txt", "# colour\n" + list);
+  WriteFile(dir / "depth.txt", "1.0 depth/1.png\n");
+  std::string message = DataErrorOf([&] { ReadTumSequence(dir.path()); });
+  EXPECT_TRUE(Contains(message, "rgb.txt:" + std::to_string(kMaxSequenceFrames + 2) +
+                                    ": more than 200000 frames")) << message;
+  std::filesystem::remove(dir / "rgb.txt");
+  std::filesystem::remove(dir / "depth.txt");
+  std::string pairs;
+  for (int i = 0; i <= kMaxSequenceFrames; ++i) {
+    pairs += std::to_string(i) + ".0 rgb/1.png " + std::to_string(i) + ".0 depth/1.png\n";
+  }
+  WriteFile(dir / "associations.txt", pairs);
+  message = DataErrorOf([&] { ReadTumSequence(dir.path()); });
+  EXPECT_TRUE(Contains(message, "associations.txt:" + std::to_string(kMaxSequenceFrames + 1) +
+                                    ": more than 200000 frames")) << message;
+  // At the limit the list is read (and its frames looked for).
+  pairs.erase(pairs.rfind('\n', pairs.size() - 2) + 1);
+  WriteFile(dir / "associations.txt", pairs);
+  message = DataErrorOf([&] { ReadTumSequence(dir.path()); });
+  EXPECT_TRUE(Contains(message, "none of the 200000 listed frames")) << message;
+}
+
 TEST(TumFormatTest, ListsWithoutImagesAreAnError) {
   TempDir dir;
   WriteFile(dir / "rgb.txt", "1.0 rgb/1.png\n");
