@@ -373,7 +373,7 @@ TEST(JournalTest, AJournalThatIsNotARegularFileIsRefusedNotRead) {
     Recover(f.file);
     ADD_FAILURE() << "no DataError";
   } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find(".journal: is not a regular file"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(".journal: is a FIFO (named pipe), not a regular file"), std::string::npos)
         << e.what();
   }
   EXPECT_TRUE(HasJournal(f.file));  // so that the annotator asks, and is told

@@ -66,6 +66,38 @@ bool IsFolder(const std::filesystem::path& path) {
   return std::filesystem::is_directory(path, ec);
 }
 
+std::string NotAFileProblem(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status link = std::filesystem::symlink_status(path, ec);
+  if (ec || link.type() == std::filesystem::file_type::not_found) return "";
+  const std::filesystem::file_status target = std::filesystem::status(path, ec);
+  if (ec) {
+    if (ec == std::errc::too_many_symbolic_link_levels) {
+      return "is a symlink loop (or a chain of symlinks too long to follow)";
+    }
+    if (link.type() == std::filesystem::file_type::symlink &&
+        ec == std::errc::no_such_file_or_directory) {
+      return "is a symlink to nothing (dangling)";
+    }
+    return "cannot be examined: " + ec.message();
+  }
+  switch (target.type()) {
+    case std::filesystem::file_type::regular: return "";
+    case std::filesystem::file_type::directory: return "is a folder, not a file";
+    case std::filesystem::file_type::fifo: return "is a FIFO (named pipe), not a regular file";
+    case std::filesystem::file_type::socket: return "is a socket, not a regular file";
+    case std::filesystem::file_type::block:
+    case std::filesystem::file_type::character: return "is a device, not a regular file";
+    default: return "is not a regular file";
+  }
+}
+
+void RequireFileIfPresent(const std::filesystem::path& path) {
+  if (const std::string problem = NotAFileProblem(path); !problem.empty()) {
+    throw DataError(path.string(), problem + "; refused");
+  }
+}
+
 namespace {
 
 // The path's components without the empty one a trailing '/' gives.
@@ -149,11 +181,12 @@ bool IsPlainName(const std::string& name) {
 
 std::string ReadTextFile(const std::filesystem::path& file) {
   // An ifstream opens a folder and reads it as empty.
-  if (IsFolder(file)) throw DataError(file.string(), "is a folder, not a file");
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw DataError(file.string(), "file not found");
   // A FIFO would block the open, a device (/dev/zero) be read forever.
-  if (!IsFile(file)) throw DataError(file.string(), "is not a regular file");
+  if (const std::string problem = NotAFileProblem(file); !problem.empty()) {
+    throw DataError(file.string(), problem);
+  }
+  std::error_code ec;
+  if (!IsFile(file)) throw DataError(file.string(), "file not found");
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) throw DataError(file.string(), "cannot read file: " + ec.message());
   if (size > kMaxTextFileBytes) {

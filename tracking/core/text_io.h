@@ -124,6 +124,16 @@ std::string ToLower(std::string text);
 bool IsFile(const std::filesystem::path& path);
 bool IsFolder(const std::filesystem::path& path);
 
+// What keeps `path` from being read as a file, for a message ("is a FIFO,
+// not a regular file"): a folder, FIFO, device or socket, a symlink loop or
+// a dangling symlink. Empty when it is a regular file or nothing is there.
+std::string NotAFileProblem(const std::filesystem::path& path);
+
+// Throws DataError(path, NotAFileProblem + "; refused") when something is at
+// `path` but cannot be read as a file: a file a format looks for (frames.json,
+// a manifest) must not be passed over as if it were missing.
+void RequireFileIfPresent(const std::filesystem::path& path);
+
 // Whether `path`, with every symlink resolved, lies inside `folder` (also
 // resolved); a path that does not exist yet is resolved as far as it exists.
 // False on any error.

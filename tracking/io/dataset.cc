@@ -239,6 +239,9 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
   dataset.dir = dir;
   std::vector<ManifestEntry> entries;
   bool from_listing = false;
+  for (const char* name : {"manifest.json", "manifest.csv", "list.txt"}) {
+    RequireFileIfPresent(dir / name);
+  }
   if (IsFile(dir / "manifest.json")) {
     dataset.manifest = dir / "manifest.json";
   } else if (IsFile(dir / "manifest.csv")) {

@@ -143,10 +143,15 @@ std::string SizeText(const cv::Mat& image) { return SizeText(image.cols, image.r
 void CheckDepth(const cv::Mat& raw, const std::filesystem::path& file) {
   if (raw.type() == CV_16UC1) return;
   const int bits = raw.depth() == CV_8U ? 8 : raw.depth() == CV_16U ? 16 : 32;
+  // OpenCV reads grey with alpha as four channels.
+  const int channels = raw.channels();
+  const std::string kind = channels == 1   ? "grey"
+                           : channels == 3 ? "colour"
+                           : channels == 4 ? "colour or grey with alpha (4 channels)"
+                                           : std::to_string(channels) + " channels";
   throw DataError(file.string(),
-                  "depth image is " + std::to_string(bits) + "-bit with " +
-                      std::to_string(raw.channels()) +
-                      " channel(s); depth must be a 16-bit single-channel PNG");
+                  "depth image is " + std::to_string(bits) + "-bit " + kind +
+                      "; depth must be a 16-bit single-channel (grey) PNG");
 }
 
 std::string DepthSizeProblem(const cv::Size& depth,
@@ -192,8 +197,12 @@ cv::Mat ReadImage(const std::filesystem::path& file,
                     "cannot decode image: not a PNG or JPEG file, or its header is "
                     "malformed");
   }
-  if (size->width <= 0 || size->height <= 0 ||
-      int64_t{size->width} * size->height > kMaxImagePixels) {
+  if (size->width <= 0 || size->height <= 0) {
+    throw DataError(file.string(), "image header declares " +
+                                       SizeText(size->width, size->height) +
+                                       ", an image without pixels; refused");
+  }
+  if (int64_t{size->width} * size->height > kMaxImagePixels) {
     throw DataError(file.string(),
                     "image header declares " + SizeText(size->width, size->height) +
                         ", more than the " + std::to_string(kMaxImagePixels >> 20) +
@@ -232,6 +241,11 @@ cv::Mat ReadImageFile(const std::filesystem::path& file, int flags) {
 void RequireInSequence(const std::filesystem::path& file,
                        const std::filesystem::path& dir) {
   if (!IsInsideFolder(file, dir)) {
+    // A symlink loop does not resolve at all: say so, not "outside".
+    const std::string problem = NotAFileProblem(file);
+    if (problem.find("symlink") != std::string::npos) {
+      throw DataError(file.string(), problem + "; refused");
+    }
     throw DataError(file.string(),
                     "lies outside the sequence folder " + dir.string() +
                         " once symlinks are resolved; refused");

@@ -90,6 +90,13 @@ void ReadK(const ordered_json& doc, const std::filesystem::path& file, Intrinsic
   if (!(camera->fx > 0.0 && camera->fy > 0.0)) {
     throw DataError(file.string(), "K must have positive focal lengths");
   }
+  // A focal length of 1e5 pixels sees 0.4 degrees across 640 pixels; beyond
+  // it (1e300) the point cloud and every depth in millimetres overflow.
+  if (!(std::abs(camera->fx) <= kMaxBoxCoordinate && std::abs(camera->fy) <= kMaxBoxCoordinate &&
+        std::abs(camera->cx) <= kMaxBoxCoordinate && std::abs(camera->cy) <= kMaxBoxCoordinate)) {
+    throw DataError(file.string(), "K's focal lengths and centre must be at most " +
+                                       FormatNumber(kMaxBoxCoordinate) + " pixels");
+  }
 }
 
 // "width" and "height" are this tool's additions; PTB's own files have

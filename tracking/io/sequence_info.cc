@@ -70,6 +70,12 @@ void RequireMetadataInSequence(const std::filesystem::path& dir) {
 SequenceInfo ReadSequenceInfo(const std::filesystem::path& dir) {
   if (!IsFolder(dir)) throw DataError(dir.string(), "no such folder");
   RequireMetadataInSequence(dir);
+  // A FIFO or a folder where a format's file belongs is refused by name, not
+  // passed over (the sequence would read as another format, or none).
+  for (const char* name : {"frames.json", "associations.txt", "rgb.txt", "depth.txt",
+                           "sequence", "groundtruth.txt", "init.txt"}) {
+    RequireFileIfPresent(dir / name);
+  }
   if (IsFile(dir / "frames.json")) return ReadPtbSequence(dir);
   if (IsFile(dir / "associations.txt") ||
       (IsFile(dir / "rgb.txt") && IsFile(dir / "depth.txt"))) {

@@ -83,6 +83,12 @@ Intrinsics ReadTumCamera(const std::filesystem::path& file) {
   if (!(v[0] > 0.0 && v[1] > 0.0) || std::isnan(v[2]) || std::isnan(v[3])) {
     throw DataError(file.string(), line, "fx and fy must be positive, cx and cy numbers");
   }
+  for (int i = 0; i < 4; ++i) {
+    if (std::abs(v[i]) > kMaxBoxCoordinate) {
+      throw DataError(file.string(), line, "fx, fy, cx and cy must be at most " +
+                                               FormatNumber(kMaxBoxCoordinate) + " pixels");
+    }
+  }
   camera.fx = v[0];
   camera.fy = v[1];
   camera.cx = v[2];

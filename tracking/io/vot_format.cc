@@ -124,6 +124,9 @@ std::vector<FrameFiles> ListFrames(const std::filesystem::path& dir,
     FrameFiles frame;
     frame.color = dir / channels.color.Format(n);
     frame.depth = dir / channels.depth.Format(n);
+    // A FIFO or folder at a frame's name is refused, not taken for the end.
+    RequireFileIfPresent(frame.color);
+    RequireFileIfPresent(frame.depth);
     if (!IsFile(frame.color) || !IsFile(frame.depth)) {
       *missing = IsFile(frame.color) ? frame.depth : frame.color;
       break;

@@ -60,7 +60,8 @@ TEST(TextIoTest, ReadLinesRefusesWhatIsNotARegularFile) {
   TempDir dir;
   ASSERT_EQ(::mkfifo((dir / "gt.txt").c_str(), 0600), 0);
   const std::string message = DataErrorOf([&] { ReadLines(dir / "gt.txt"); });
-  EXPECT_NE(message.find("gt.txt: is not a regular file"), std::string::npos) << message;
+  EXPECT_NE(message.find("gt.txt: is a FIFO (named pipe), not a regular file"), std::string::npos)
+      << message;
 }
 
 // A file bigger than any list or ground truth (here sparse: no disk used) is
@@ -93,7 +94,32 @@ TEST(TextIoTest, ReadTextFileKeepsTheBytesAsTheyAre) {
   WriteFile(dir / "a.bin", bytes);
   EXPECT_EQ(ReadTextFile(dir / "a.bin"), bytes);
   ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
-  EXPECT_NE(DataErrorOf([&] { ReadTextFile(dir / "fifo"); }).find("is not a regular file"),
+  EXPECT_NE(DataErrorOf([&] { ReadTextFile(dir / "fifo"); }).find("is a FIFO"),
+            std::string::npos);
+}
+
+// What is at a path that cannot be read as a file is said as it is (a FIFO
+// was "file not found", a symlink loop "outside the folder").
+TEST(TextIoTest, NotAFileProblemSaysWhatIsThere) {
+  TempDir dir;
+  WriteFile(dir / "file", "x");
+  std::filesystem::create_directory(dir / "folder");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  std::filesystem::create_symlink(dir / "loop", dir / "loop");
+  std::filesystem::create_symlink(dir / "nothing", dir / "dangling");
+  std::filesystem::create_symlink("/dev/zero", dir / "zero");
+  std::filesystem::create_symlink(dir / "file", dir / "link");
+  EXPECT_EQ(NotAFileProblem(dir / "file"), "");
+  EXPECT_EQ(NotAFileProblem(dir / "link"), "");
+  EXPECT_EQ(NotAFileProblem(dir / "missing"), "");
+  EXPECT_EQ(NotAFileProblem(dir / "folder"), "is a folder, not a file");
+  EXPECT_EQ(NotAFileProblem(dir / "fifo"), "is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(NotAFileProblem(dir / "zero"), "is a device, not a regular file");
+  EXPECT_EQ(NotAFileProblem(dir / "dangling"), "is a symlink to nothing (dangling)");
+  EXPECT_NE(NotAFileProblem(dir / "loop").find("is a symlink loop"), std::string::npos);
+  EXPECT_NO_THROW(RequireFileIfPresent(dir / "missing"));
+  EXPECT_NE(DataErrorOf([&] { RequireFileIfPresent(dir / "fifo"); })
+                .find("fifo: is a FIFO (named pipe), not a regular file; refused"),
             std::string::npos);
 }
 

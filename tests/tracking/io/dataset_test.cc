@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
@@ -107,6 +109,15 @@ TEST(DatasetTest, ManifestsOfMoreSequencesThanTheLimitAreRefused) {
   csv.erase(csv.rfind('\n', csv.size() - 2) + 1);
   test::WriteFile(dir / "manifest.csv", csv);
   EXPECT_EQ(ReadManifest(dir / "manifest.csv").size(), 100000u);
+}
+
+// A FIFO manifest was passed over (the folders listed instead of the
+// manifest's sequences); now it is refused by name.
+TEST(DatasetTest, AManifestThatIsNotAFileIsRefusedByName) {
+  test::TempDir dir;
+  MakePtbSequence(dir / "a", {Box{1, 2, 3, 4}});
+  ASSERT_EQ(::mkfifo((dir / "manifest.json").c_str(), 0600), 0);
+  ExpectDataError([&] { ReadDataset(dir.path()); }, "manifest.json");
 }
 
 TEST(DatasetTest, ReadsACsvManifest) {

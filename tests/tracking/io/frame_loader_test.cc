@@ -271,6 +271,41 @@ TEST_F(FrameLoaderTest, AHugeDeclaredImageIsRefusedWithoutDecoding) {
   }
 }
 
+// A header of 0x0 was "more than the 32 megapixels read".
+TEST_F(FrameLoaderTest, AnImageWithoutPixelsIsSaidToBeOne) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  WriteFile(info.frames[0].color, PngDeclaring(0, 0));
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("c.png: image header declares 0x0, an image without pixels"),
+            std::string::npos)
+      << message;
+}
+
+// A symlink loop was "outside the sequence folder".
+TEST_F(FrameLoaderTest, AFrameThatIsASymlinkLoopIsSaidToBeOne) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  std::filesystem::remove(info.frames[0].color);
+  std::filesystem::create_symlink(info.frames[0].color, info.frames[0].color);
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("c.png: is a symlink loop"), std::string::npos) << message;
+}
+
+// Grey with alpha, 16-bit, is read as four channels, as BGRA is; the
+// message says what such a file may be.
+TEST_F(FrameLoaderTest, ADepthImageWithAlphaIsNamedForWhatItIs) {
+  const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
+  cv::Mat bgra;
+  const cv::Mat grey(kHeight, kWidth, CV_16UC1, cv::Scalar(1000));
+  const cv::Mat alpha(kHeight, kWidth, CV_16UC1, cv::Scalar(65535));
+  const cv::Mat planes[] = {grey, grey, grey, alpha};
+  cv::merge(planes, 4, bgra);
+  ASSERT_TRUE(cv::imwrite(info.frames[0].depth.string(), bgra));
+  const std::string message = ErrorOf(info);
+  EXPECT_NE(message.find("d.png: depth image is 16-bit colour or grey with alpha (4 channels)"),
+            std::string::npos)
+      << message;
+}
+
 TEST_F(FrameLoaderTest, AHeaderOfAnotherSizeIsRefusedBeforeDecoding) {
   const SequenceInfo info = Write(DepthEncoding::kPtbRotated, TestDepth(0));
   const std::string good_color = ReadFile(info.frames[0].color);

@@ -471,6 +471,10 @@ TEST_F(PtbBadInputTest, WrongTypes) {
   EXPECT_TRUE(
       Contains(ErrorWithFramesJson(doc), "frames.json: K must have positive focal"));
   doc = doc_;
+  doc["K"][0][0] = 1e300;  // was accepted
+  EXPECT_TRUE(Contains(ErrorWithFramesJson(doc),
+                       "frames.json: K's focal lengths and centre must be at most 100000"));
+  doc = doc_;
   doc["length"] = "3";
   EXPECT_TRUE(
       Contains(ErrorWithFramesJson(doc), "frames.json: length must be an integer"));

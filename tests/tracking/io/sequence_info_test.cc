@@ -1,5 +1,7 @@
 #include "tracking/io/sequence_info.h"
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -117,6 +119,25 @@ TEST(SequenceInfoTest, MetadataLinkedFromOutsideIsRefusedUnread) {
   WriteFile(dir / "inside" / "init_real.txt", "1,2,3,4\n");
   std::filesystem::create_symlink("init_real.txt", dir / "inside" / "init.txt");
   EXPECT_EQ(*ReadSequenceInfo(dir / "inside").init_box, (Box{1, 2, 3, 4}));
+}
+
+// A FIFO or a folder where a format's file belongs is refused by name (a
+// FIFO frames.json was "file not found"; a FIFO associations.txt was passed
+// over for rgb.txt and depth.txt).
+TEST(SequenceInfoTest, AFormatsFileThatIsNotAFileIsRefusedByName) {
+  TempDir dir;
+  WriteTestPtbSequence(dir / "ptb", 2);
+  std::filesystem::remove(dir / "ptb" / "frames.json");
+  ASSERT_EQ(::mkfifo((dir / "ptb" / "frames.json").c_str(), 0600), 0);
+  std::string message = DataErrorOf([&] { ReadSequenceInfo(dir / "ptb"); });
+  EXPECT_TRUE(Contains(message, "ptb/frames.json: is a FIFO (named pipe), not a regular file; "
+                                "refused")) << message;
+  std::filesystem::create_directories(dir / "tum" / "associations.txt");
+  WriteFile(dir / "tum" / "rgb.txt", "1.0 rgb/1.png\n");
+  WriteFile(dir / "tum" / "depth.txt", "1.0 depth/1.png\n");
+  message = DataErrorOf([&] { ReadSequenceInfo(dir / "tum"); });
+  EXPECT_TRUE(Contains(message, "tum/associations.txt: is a folder, not a file; refused"))
+      << message;
 }
 
 TEST(SequenceInfoTest, PtbGroundTruthWithoutFramesJsonNamesTheMissingFile) {

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -150,6 +152,19 @@ TEST(VotFormatTest, GroundTruthShorterThanTheFramesIsKept) {
   const SequenceInfo info = ReadVotSequence(dir.path());
   EXPECT_EQ(info.Length(), 3);
   EXPECT_EQ(info.ground_truth.size(), 1u);
+}
+
+// A FIFO at a frame's name is refused by name; it was taken for the end of
+// the frames and the sequence cut there with a warning that it was missing.
+TEST(VotFormatTest, AFrameThatIsAFifoIsRefusedNotTakenForTheEnd) {
+  TempDir dir;
+  WriteFrames(dir.path(), 1, 2);
+  WriteFile(dir / "groundtruth.txt", "1,2,3,4\n1,2,3,4\n1,2,3,4\n");
+  ASSERT_EQ(::mkfifo((dir / "color" / "00000003.jpg").c_str(), 0600), 0);
+  ASSERT_TRUE(cv::imwrite((dir / "depth" / "00000003.png").string(), TestDepth(kWidth, kHeight, 3)));
+  const std::string message = DataErrorOf([&] { ReadVotSequence(dir.path()); });
+  EXPECT_TRUE(Contains(message, "color/00000003.jpg: is a FIFO (named pipe), not a regular file"))
+      << message;
 }
 
 TEST(VotFormatTest, NoFirstFrameNamesTheMissingFile) {
