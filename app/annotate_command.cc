@@ -82,10 +82,13 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
   ui::InitResources();
   ui::MainWindow window;
   window.show();
+  bool open_failed = false;
   if (options.sequence.empty()) {
     window.OpenDemo(QString::fromStdString(options.demo_dir));
   } else {
-    window.OpenSequence(QString::fromStdString(options.sequence));
+    QString error;
+    open_failed = !window.OpenSequence(QString::fromStdString(options.sequence), &error);
+    if (open_failed) std::cerr << "rgbdtrack annotate: error: " << error.toStdString() << "\n";
   }
   const auto show_first = [&window, &options] {
     window.controller()->SetIndex(options.frame - 1);
@@ -125,8 +128,8 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
         window.close();
       });
     };
-    if (window.controller()->IsOpen()) {
-      grab();
+    if (window.controller()->IsOpen() || open_failed) {
+      grab();  // a failed open is shown too: the window with its message
     } else {
       QObject::connect(window.controller(), &ui::SequenceController::opened, &window, grab);
     }
@@ -134,7 +137,11 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
   if (options.quit_after_ms > 0) {
     QTimer::singleShot(options.quit_after_ms, &window, &QWidget::close);
   }
-  return application.exec();
+  const int code = application.exec();
+  // A scripted run (a screenshot, a timed close) that could not open its
+  // sequence failed, though the window closed normally.
+  const bool scripted = !options.screenshot.empty() || options.quit_after_ms > 0;
+  return code == 0 && open_failed && scripted ? 1 : code;
 #else
   (void)options;
   (void)argc;

@@ -1,13 +1,41 @@
 // rgbdtrack: one binary, git-style subcommands (DESIGN.md section 8).
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <opencv2/core.hpp>
+#include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "app/command.h"
 #include "tracking/core/data_error.h"
 
+namespace {
+
+// Qt prints "QStandardPaths: XDG_RUNTIME_DIR not set" on stderr wherever the
+// variable is unset (cron, containers, CI, su) and then makes a private
+// folder in /tmp itself; the same folder, made here, keeps the noise out of
+// every command's output. Left alone when the folder is not ours and private.
+void EnsureRuntimeDir() {
+  const char* set = std::getenv("XDG_RUNTIME_DIR");
+  if (set && *set) return;
+  const std::string dir = "/tmp/runtime-" + std::to_string(::getuid());
+  if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) return;
+  struct stat info {};
+  if (::lstat(dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode) || info.st_uid != ::getuid() ||
+      (info.st_mode & 0077) != 0) {
+    return;
+  }
+  ::setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  EnsureRuntimeDir();
   // OpenCV's own loops run on one thread: DIS optical flow splits its patch
   // search into one stripe per thread and its flow depends on the split, so
   // a tracker's boxes would differ between machines. Work is parallel

@@ -504,11 +504,12 @@ void MainWindow::ShowOpenDialog() {
   if (!dir.isEmpty()) OpenSequence(dir);
 }
 
-bool MainWindow::OpenSequence(const QString& dir) {
+bool MainWindow::OpenSequence(const QString& dir, QString* error_out) {
   QString error;
   if (!controller_->Open(dir, &error)) {
     statusBar()->showMessage(tr("Could not open %1").arg(dir), 10000);
     ShowError(tr("Could not open sequence"), error);
+    if (error_out) *error_out = error;
     return false;
   }
   AddRecent(dir);

@@ -29,9 +29,9 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Opens a sequence folder; shows the reader's message and keeps the current
-  // sequence when it fails.
-  bool OpenSequence(const QString& dir);
+  // Opens a sequence folder; shows the reader's message (also in *error when
+  // given) and keeps the current sequence when it fails, returning false.
+  bool OpenSequence(const QString& dir, QString* error = nullptr);
   // Opens the demo sequence in `dir`, generating it first (off the GUI thread,
   // with progress) when it does not exist yet.
   void OpenDemo(const QString& dir);

@@ -94,6 +94,34 @@ TEST(CliTest, AnnotateOnABadFolderFailsBeforeOpeningAWindow) {
   EXPECT_NE(run.output.find("/nonexistent/sequence"), std::string::npos) << run.output;
 }
 
+#ifdef RGBD_WITH_GUI
+// A scripted run (--screenshot) on a folder that is not a sequence exited 0;
+// now it says why on stderr, still writes the screenshot (the window with
+// its message) and exits 1.
+TEST(CliTest, AScriptedAnnotateOnAFolderThatIsNoSequenceFails) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir / "empty");
+  const std::string shot = (dir / "shot.png").string();
+  const CommandRun run =
+      RunRgbdtrack("annotate " + (dir / "empty").string() + " --screenshot " + shot +
+                       " --quit-after-ms 20000",
+                   "QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=" + dir.path().string());
+  EXPECT_EQ(run.status, 1) << run.output;
+  EXPECT_NE(run.err.find("not an RGBD sequence"), std::string::npos) << run.output;
+  EXPECT_TRUE(std::filesystem::exists(shot));
+}
+#endif
+
+#ifdef RGBD_WITH_GUI
+// Without XDG_RUNTIME_DIR (cron, containers, CI) Qt printed a warning into
+// every command that opens a QApplication (keys, eval --report, annotate).
+TEST(CliTest, NoQtRuntimeDirWarningWithoutXdgRuntimeDir) {
+  const CommandRun run = RunRgbdtrack("keys", "env -u XDG_RUNTIME_DIR QT_QPA_PLATFORM=offscreen");
+  EXPECT_EQ(run.status, 0) << run.output;
+  EXPECT_EQ(run.err.find("XDG_RUNTIME_DIR"), std::string::npos) << run.err;
+}
+#endif
+
 // .ci/run must call the README's test command exactly as written.
 TEST(CliTest, CiRunsTheReadmeTestCommand) {
   const std::filesystem::path root = RGBD_SOURCE_DIR;

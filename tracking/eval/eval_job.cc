@@ -266,6 +266,7 @@ std::optional<EvalReport> EvalJob::Run(const ProgressCallback& progress) const {
   for (const std::string& tracker : trackers) {
     for (const EvalSequence& sequence : report.sequences) {
       const auto file = ResultsFile(options_.results_dir, tracker, sequence.name);
+      RequireFileIfPresent(file);  // a FIFO or folder is not a missing file
       if (!IsFile(file)) missing.push_back(file.string());
     }
   }
@@ -303,7 +304,13 @@ std::optional<EvalReport> EvalJob::Run(const ProgressCallback& progress) const {
       num_sequences,
       options_.num_threads,
       [&](int s, const ItemProgress&) {
-        truth[s] = ReadGroundTruth(dataset.dir / report.sequences[s].name);
+        const std::filesystem::path dir = dataset.dir / report.sequences[s].name;
+        truth[s] = ReadGroundTruth(dir);
+        if (truth[s].empty()) {
+          // Said once, of the ground truth, not once a tracker of its results.
+          LogWarning(GroundTruthFile(dir).string() +
+                     ": no ground-truth frames; the sequence adds nothing to any rate");
+        }
         return true;
       },
       step_progress(0.0, num_sequences));
@@ -330,6 +337,7 @@ std::optional<EvalReport> EvalJob::Run(const ProgressCallback& progress) const {
           results.resize(truth[s].size());
           evaluation.missing_results = true;
         }
+        if (truth[s].empty()) results.clear();  // warned about above
         evaluation.frames = ScoreFrames(results, truth[s], file.string());
         return true;
       },

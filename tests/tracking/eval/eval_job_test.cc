@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -355,6 +357,36 @@ TEST_F(EvalJobTest, MissingResultsAreAnErrorUnlessAllowed) {
   // An unknown tracker folder is an error even then.
   options.trackers = {"mixed", "nosuch"};
   EXPECT_THROW(EvalJob(options).Run(), DataError);
+}
+
+// A results file that is a FIFO was counted among the files "not found".
+TEST_F(EvalJobTest, AResultsFileThatIsAFifoIsRefusedByName) {
+  fs::remove(File("perfect", "bear_front"));
+  ASSERT_EQ(::mkfifo(File("perfect", "bear_front").c_str(), 0600), 0);
+  try {
+    EvalJob(Options({"perfect"})).Run();
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("bear_front.txt: is a FIFO (named pipe), not a regular "
+                                         "file; refused"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// An empty ground truth is warned about once, naming it; it was a warning
+// per tracker naming the results file ("6 result lines for 0 frames").
+TEST_F(EvalJobTest, AnEmptyGroundTruthIsNamedOnce) {
+  test::WriteFile(dataset_ / "new_ex_occ4" / "new_ex_occ4.txt", "");
+  WarningCapture capture;
+  const EvalReport report = Run(Options({"perfect", "none"}));
+  EXPECT_EQ(report.trackers[0].sequences[1].counts.frames, 0);
+  EXPECT_EQ(report.trackers[0].all.Success(), 1.0);
+  const auto warnings = capture.Warnings();
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("new_ex_occ4/new_ex_occ4.txt: no ground-truth frames"),
+            std::string::npos)
+      << warnings[0];
 }
 
 TEST_F(EvalJobTest, ResultsOfAnotherLengthAreCutWithAWarning) {
