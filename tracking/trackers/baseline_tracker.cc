@@ -610,12 +610,20 @@ RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
 }
 
 bool BaselineTracker::PassesRecoveryTest(const RecoveryEvidence& e) const {
-  if (e.detector < options_.recover_min_confidence) return false;
+  return PassesHandSetRecoveryTest(options_, e);
+}
+
+bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvidence& e) {
+  if (e.detector < options.recover_min_confidence) return false;
   // The candidate's own depth: the target may have moved in depth while
   // hidden, but it is not the occluder.
   if (e.checked_depth && (!e.depth_valid || e.depth_change > 0.35 || e.at_occluder)) return false;
-  if (e.visible_share < options_.recover_min_area) return false;
-  return e.occluder_overlap <= options_.recover_max_occluder_overlap;
+  if (e.visible_share < options.recover_min_area) return false;
+  if (e.checked_depth && e.depth_valid &&
+      e.depth_change < options.recover_overlap_waiver_depth_change) {
+    return true;
+  }
+  return e.occluder_overlap <= options.recover_max_occluder_overlap;
 }
 
 MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {

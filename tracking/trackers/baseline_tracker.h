@@ -116,6 +116,17 @@ struct BaselineOptions {
   // 0.9): recovering on a weaker detection costs more than it finds.
   double recover_min_area = 0.25;
   double recover_max_occluder_overlap = 0.35;
+  // The occluder-overlap test keeps the occluder's edge from being taken
+  // for the target; a candidate whose own depth is within this share of
+  // the target's (and not the occluder's) is not the occluder, whatever
+  // its overlap with the occluder's box (loose, or left behind by an
+  // occluder that moved on). 0: never waived. Found in session 11's trace
+  // of the occluded frames of the tune split (candidates at the target's
+  // depth refused for their overlap held 1.0 % of its frames' right boxes
+  // and no box of a hidden target); chosen there: 0.05, 0.1 and 0.15 all
+  // gave 69.1 % on the odd seeds and 68.8 on the even (66.5 and 68.3 off;
+  // 0.35, the whole depth test, 67.9 and 68.3).
+  double recover_overlap_waiver_depth_change = 0.1;
   double recover_min_confidence = 0.45;
   // When the best candidate's c_d is below redetect_confidence the detector
   // also searches the wider region of the occlusion state around the box.
@@ -315,6 +326,11 @@ class BaselineTracker : public Tracker {
   int height_ = 0;
   bool initialised_ = false;
 };
+
+// The hand-set recovery test of a candidate's evidence under `options`
+// (section 2.2 with this project's additions; the learned test is
+// options.recovery_model).
+bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvidence& e);
 
 std::unique_ptr<Tracker> CreateBaselineTracker(const std::string& variant);
 

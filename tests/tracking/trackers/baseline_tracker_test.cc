@@ -322,6 +322,39 @@ TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
   }
 }
 
+// The recovery test's occluder-overlap bound keeps the occluder's edge from
+// being taken for the target; a candidate whose own depth is the target's
+// (within 10 %) and not the occluder's passes whatever its overlap with the
+// occluder's box (a loose box, or one left behind by a moving occluder).
+TEST(BaselineTrackerTest, RecoveryWaivesTheOccluderOverlapOnTheTargetsOwnDepth) {
+  RecoveryEvidence e;
+  e.detector = 0.6;
+  e.checked_depth = true;
+  e.depth_valid = true;
+  e.visible_share = 0.8;
+  e.occluder_overlap = 0.7;
+  e.depth_change = 0.05;
+  BaselineOptions options = BaselineVariant("rgbdocc");
+  EXPECT_TRUE(PassesHandSetRecoveryTest(options, e));
+  options.recover_overlap_waiver_depth_change = 0.0;  // the test before the waiver
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  options = BaselineVariant("rgbdocc");
+  e.depth_change = 0.2;  // its own depth 20 % off: the overlap bound holds
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.occluder_overlap = 0.3;
+  EXPECT_TRUE(PassesHandSetRecoveryTest(options, e));
+  e.depth_change = 0.05;  // the occluder's depth, or too little of it in view: never
+  e.occluder_overlap = 0.7;
+  e.at_occluder = true;
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.at_occluder = false;
+  e.visible_share = 0.2;
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.visible_share = 0.8;
+  e.detector = 0.4;
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+}
+
 // A target deep in depth (an animal facing the camera: its body at 2 m,
 // its legs, the lower 30 % of the box, receding to 2.4 m) in front of a
 // wall at 4 m. The target's Gaussian fits the body, so tightening to it
