@@ -86,9 +86,8 @@ int RunAnnotate(const AnnotateOptions& options, int& argc, char** argv) {
   if (options.sequence.empty()) {
     window.OpenDemo(QString::fromStdString(options.demo_dir));
   } else {
-    QString error;
-    open_failed = !window.OpenSequence(QString::fromStdString(options.sequence), &error);
-    if (open_failed) std::cerr << "rgbdtrack annotate: error: " << error.toStdString() << "\n";
+    // The reader's message is logged (on stderr too) and shown in the window.
+    open_failed = !window.OpenSequence(QString::fromStdString(options.sequence));
   }
   const auto show_first = [&window, &options] {
     window.controller()->SetIndex(options.frame - 1);

@@ -96,8 +96,8 @@ TEST(CliTest, AnnotateOnABadFolderFailsBeforeOpeningAWindow) {
 
 #ifdef RGBD_WITH_GUI
 // A scripted run (--screenshot) on a folder that is not a sequence exited 0;
-// now it says why on stderr, still writes the screenshot (the window with
-// its message) and exits 1.
+// now it exits 1, with the reader's message on stderr (once) and the
+// screenshot of the window showing it.
 TEST(CliTest, AScriptedAnnotateOnAFolderThatIsNoSequenceFails) {
   test::TempDir dir;
   std::filesystem::create_directories(dir / "empty");
@@ -107,7 +107,9 @@ TEST(CliTest, AScriptedAnnotateOnAFolderThatIsNoSequenceFails) {
                        " --quit-after-ms 20000",
                    "QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=" + dir.path().string());
   EXPECT_EQ(run.status, 1) << run.output;
-  EXPECT_NE(run.err.find("not an RGBD sequence"), std::string::npos) << run.output;
+  const auto at = run.err.find("not an RGBD sequence");
+  EXPECT_NE(at, std::string::npos) << run.output;
+  EXPECT_EQ(run.err.find("not an RGBD sequence", at + 1), std::string::npos) << run.output;
   EXPECT_TRUE(std::filesystem::exists(shot));
 }
 #endif
