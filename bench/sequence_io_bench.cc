@@ -5,6 +5,8 @@
 // ratios (the machines are noisy). Also the synthetic renderer: a full frame
 // against the ground-truth-only pass. And the decoders of one frame's files:
 // png_decoder.h / jpeg_decoder.h against cv::imdecode on the same bytes.
+// And the check that a TUM list's names stay in the sequence folder: one
+// FolderResolver for the list against ResolveInFolder a name.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -16,6 +18,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "tracking/core/text_io.h"
 #include "tracking/io/frame_loader.h"
 #include "tracking/io/jpeg_decoder.h"
 #include "tracking/io/png_decoder.h"
@@ -110,6 +113,43 @@ void BM_ScrubNoPrefetch(benchmark::State& state) { ScrubWithWork(state, false); 
 void BM_ScrubPrefetch(benchmark::State& state) { ScrubWithWork(state, true); }
 BENCHMARK(BM_ScrubNoPrefetch)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ScrubPrefetch)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The names of a 2,000-frame TUM list (rgb/<timestamp>.png), files on disk.
+const std::vector<std::string>& ListNames() {
+  static const std::vector<std::string> names = [] {
+    const auto dir = std::filesystem::temp_directory_path() / "rgbdtrack_bench_tum" / "rgb";
+    std::filesystem::create_directories(dir);
+    std::vector<std::string> out;
+    for (int i = 0; i < 2000; ++i) {
+      const std::string name = "rgb/" + std::to_string(1305031102 + i) + ".175304.png";
+      std::ofstream(dir.parent_path() / name) << "x";
+      out.push_back(name);
+    }
+    return out;
+  }();
+  return names;
+}
+
+void BM_ResolveListEachName(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "rgbdtrack_bench_tum";
+  for (auto _ : state) {
+    for (const std::string& name : ListNames()) {
+      benchmark::DoNotOptimize(ResolveInFolder(dir, name, dir / "rgb.txt", 1));
+    }
+  }
+}
+BENCHMARK(BM_ResolveListEachName)->Unit(benchmark::kMillisecond);
+
+void BM_ResolveListFolderResolver(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "rgbdtrack_bench_tum";
+  for (auto _ : state) {
+    FolderResolver resolver(dir);
+    for (const std::string& name : ListNames()) {
+      benchmark::DoNotOptimize(resolver.Resolve(name, dir / "rgb.txt", 1));
+    }
+  }
+}
+BENCHMARK(BM_ResolveListFolderResolver)->Unit(benchmark::kMillisecond);
 
 void BM_SynthRenderFrame(benchmark::State& state) {
   const SynthScene scene(DemoSpec());
