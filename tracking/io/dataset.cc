@@ -241,6 +241,15 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
   bool from_listing = false;
   for (const char* name : {"manifest.json", "manifest.csv", "list.txt"}) {
     RequireFileIfPresent(dir / name);
+    // A dataset's list is its own: a symlink out of the folder is refused
+    // before it is read, as a sequence's metadata files are. (Its sequence
+    // folders may be symlinks: that is how splits are assembled.)
+    std::error_code ec;
+    if (std::filesystem::is_symlink(dir / name, ec) && !IsInsideFolder(dir / name, dir)) {
+      throw DataError((dir / name).string(),
+                      "lies outside the dataset folder " + dir.string() +
+                          " once symlinks are resolved; refused");
+    }
   }
   if (IsFile(dir / "manifest.json")) {
     dataset.manifest = dir / "manifest.json";

@@ -120,6 +120,24 @@ TEST(DatasetTest, AManifestThatIsNotAFileIsRefusedByName) {
   ExpectDataError([&] { ReadDataset(dir.path()); }, "manifest.json");
 }
 
+// A manifest that is a symlink out of the dataset folder was read (one
+// naming /etc/passwd's lines as sequences); a sequence folder that is a
+// symlink is followed, as the tune and test splits' subsets are made.
+TEST(DatasetTest, AManifestLinkedFromOutsideIsRefused) {
+  test::TempDir outside;
+  test::WriteFile(outside / "manifest.json", R"({"sequences": [{"name": "a"}]})");
+  test::TempDir dir;
+  MakePtbSequence(outside / "a", {Box{1, 2, 3, 4}});
+  fs::create_directory_symlink(outside / "a", dir / "a");
+  EXPECT_EQ(ReadDataset(dir.path()).sequences.size(), 1u);  // the folder, linked
+  fs::create_symlink(outside / "manifest.json", dir / "manifest.json");
+  ExpectDataError([&] { ReadDataset(dir.path()); }, "manifest.json");
+  fs::remove(dir / "manifest.json");
+  test::WriteFile(dir / "real.json", R"({"sequences": [{"name": "a"}]})");
+  fs::create_symlink("real.json", dir / "manifest.json");  // inside: fine
+  EXPECT_EQ(ReadDataset(dir.path()).sequences.size(), 1u);
+}
+
 TEST(DatasetTest, ReadsACsvManifest) {
   test::TempDir dir;
   test::WriteFile(dir / "manifest.csv",
