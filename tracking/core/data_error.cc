@@ -18,7 +18,20 @@ std::size_t Utf8Length(const std::string& text, std::size_t i) {
   return n;
 }
 
-// `text` as it can be shown on a terminal or in a dialog: control bytes, NUL
+
+constexpr std::size_t kMaxShownFile = 400;
+constexpr std::size_t kMaxShownMessage = 1200;
+
+std::string Format(const std::string& file, int line, const std::string& message) {
+  std::string out = Printable(file, kMaxShownFile);
+  if (line > 0) out += ":" + std::to_string(line);
+  out += ": " + message;
+  return out;
+}
+
+}  // namespace
+
+// (data_error.h) `text` as it can be shown on a terminal or in a dialog: control bytes, NUL
 // and bytes that are not UTF-8 as \xNN (\r and \t by name; newlines are
 // kept, as messages list files on lines of their own), at most `limit` bytes
 // with the rest counted. Messages quote what a file holds, and a hostile file
@@ -50,18 +63,6 @@ std::string Printable(const std::string& text, std::size_t limit) {
   if (i < text.size()) out += "... (" + std::to_string(text.size() - i) + " more bytes)";
   return out;
 }
-
-constexpr std::size_t kMaxShownFile = 400;
-constexpr std::size_t kMaxShownMessage = 1200;
-
-std::string Format(const std::string& file, int line, const std::string& message) {
-  std::string out = Printable(file, kMaxShownFile);
-  if (line > 0) out += ":" + std::to_string(line);
-  out += ": " + message;
-  return out;
-}
-
-}  // namespace
 
 DataError::DataError(std::string file, int line, const std::string& message)
     : std::runtime_error(Format(file, line, Printable(message, kMaxShownMessage))),

@@ -1,9 +1,16 @@
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
 namespace rgbd::tracking {
+
+// `text` as it can be shown on a terminal, in a dialog or a log: control
+// bytes but newlines, NUL and bytes that are not UTF-8 as \xNN (\r and \t by
+// name), at most `limit` bytes with the rest counted. DataError's messages
+// and the log's lines go through it.
+std::string Printable(const std::string& text, std::size_t limit);
 
 // Bad input data: a file that is missing, truncated or malformed. The message
 // always names the file, and the 1-based line for text files, so that a user

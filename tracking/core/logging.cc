@@ -1,5 +1,7 @@
 #include "tracking/core/logging.h"
 
+#include "tracking/core/data_error.h"
+
 #include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -87,7 +89,10 @@ Logger& TheLogger() {
 }  // namespace
 
 void Log(LogLevel level, const std::string& message) {
-  TheLogger().logger->log(ToSpd(level), "{}", message);
+  // A warning may quote what a hostile file holds (a 1 MB "category", binary
+  // names): shown printable and bounded, as DataError's messages are.
+  constexpr std::size_t kMaxShownLine = 1600;
+  TheLogger().logger->log(ToSpd(level), "{}", Printable(message, kMaxShownLine));
 }
 
 int AddLogSink(LogSink sink) { return TheLogger().callbacks->Add(std::move(sink)); }

@@ -38,12 +38,19 @@ void AddCategory(const std::string& word,
   const std::string category = NormalizeCategory(word);
   if (category.empty()) return;
   const auto& known = TableCategories();
+  // Five words named a file; a binary file would name thousands.
+  constexpr std::size_t kMaxNamedWords = 5;
   if (std::find(known.begin(), known.end(), category) == known.end() &&
-      warned->insert(category).second) {
-    LogWarning(file.string() + ": \"" + category +
-               "\" is not a category of the table (human animal rigid large small slow "
-               "fast occlusion no_occlusion passive active); it is kept but shown in no "
-               "column");
+      warned->size() <= kMaxNamedWords && warned->insert(category).second) {
+    if (warned->size() <= kMaxNamedWords) {
+      LogWarning(file.string() + ": \"" + Excerpt(category) +
+                 "\" is not a category of the table (human animal rigid large small slow "
+                 "fast occlusion no_occlusion passive active); it is kept but shown in no "
+                 "column");
+    } else {
+      LogWarning(file.string() + ": more words that are not categories of the table; "
+                 "they are kept but shown in no column, and not listed");
+    }
   }
   if (std::find(categories->begin(), categories->end(), category) == categories->end()) {
     categories->push_back(category);

@@ -27,6 +27,21 @@ TEST(LoggingTest, SinksGetMessagesFromAnyThreadUntilRemoved) {
   EXPECT_EQ(seen[1].second, "from a worker");
 }
 
+// A warning quoting a hostile file (a 1 MB manifest word, binary bytes, a
+// terminal escape) reaches the sinks printable and bounded, as DataError's
+// messages do.
+TEST(LoggingTest, MessagesAreShownPrintableAndBounded) {
+  test::WarningCapture capture;
+  LogWarning(std::string("a.csv: \"x\x1b[2J\0y\"", 16) + " \xC3\xA9 ok\nnext line");
+  LogWarning("b.csv: " + std::string(1 << 20, 'x'));
+  const auto warnings = capture.Warnings();
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("\"x\\x1B[2J\\x00y\" \xC3\xA9 ok\nnext line"), std::string::npos)
+      << warnings[0];
+  EXPECT_LT(warnings[1].size(), 2000u);
+  EXPECT_EQ(warnings[1].rfind("b.csv: xxx", 0), 0u);
+}
+
 TEST(LoggingTest, MessagesBelowTheLevelAreDropped) {
   test::WarningCapture capture;
   std::vector<LogLevel> levels;

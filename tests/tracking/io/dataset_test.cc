@@ -138,6 +138,22 @@ TEST(DatasetTest, AManifestLinkedFromOutsideIsRefused) {
   EXPECT_EQ(ReadDataset(dir.path()).sequences.size(), 1u);
 }
 
+// Words outside the table are named for the first five; a binary manifest
+// named thousands, each in full (a 1 MB word filled the terminal).
+TEST(DatasetTest, UnknownCategoriesAreNamedFiveTimesAtMost) {
+  test::TempDir dir;
+  std::string csv = "name,categories\n";
+  for (int i = 0; i < 50; ++i) csv += "s" + std::to_string(i) + ",word" + std::to_string(i) + "\n";
+  csv += "long," + std::string(100000, 'x') + "\n";
+  test::WriteFile(dir / "manifest.csv", csv);
+  WarningCapture capture;
+  EXPECT_EQ(ReadManifest(dir / "manifest.csv").size(), 51u);
+  const auto warnings = capture.Warnings();
+  ASSERT_EQ(warnings.size(), 6u);
+  EXPECT_NE(warnings[0].find("\"word0\" is not a category"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[5].find("more words that are not categories"), std::string::npos);
+}
+
 TEST(DatasetTest, ReadsACsvManifest) {
   test::TempDir dir;
   test::WriteFile(dir / "manifest.csv",
