@@ -95,6 +95,11 @@ TEST(CliTest, AnnotateOnABadFolderFailsBeforeOpeningAWindow) {
 }
 
 #ifdef RGBD_WITH_GUI
+// A child that opens a QApplication, offscreen. Under the sanitizer build
+// its exit status would be LeakSanitizer's: Qt's platform plugin keeps
+// process-lifetime allocations (the GUI tests run without leak checks too).
+const std::string kQtChildEnv = "QT_QPA_PLATFORM=offscreen ASAN_OPTIONS=detect_leaks=0";
+
 // A scripted run (--screenshot) on a folder that is not a sequence exited 0;
 // now it exits 1, with the reader's message on stderr (once) and the
 // screenshot of the window showing it.
@@ -105,7 +110,7 @@ TEST(CliTest, AScriptedAnnotateOnAFolderThatIsNoSequenceFails) {
   const CommandRun run =
       RunRgbdtrack("annotate " + (dir / "empty").string() + " --screenshot " + shot +
                        " --quit-after-ms 20000",
-                   "QT_QPA_PLATFORM=offscreen XDG_CONFIG_HOME=" + dir.path().string());
+                   kQtChildEnv + " XDG_CONFIG_HOME=" + dir.path().string());
   EXPECT_EQ(run.status, 1) << run.output;
   const auto at = run.err.find("not an RGBD sequence");
   EXPECT_NE(at, std::string::npos) << run.output;
@@ -118,7 +123,7 @@ TEST(CliTest, AScriptedAnnotateOnAFolderThatIsNoSequenceFails) {
 // Without XDG_RUNTIME_DIR (cron, containers, CI) Qt printed a warning into
 // every command that opens a QApplication (keys, eval --report, annotate).
 TEST(CliTest, NoQtRuntimeDirWarningWithoutXdgRuntimeDir) {
-  const CommandRun run = RunRgbdtrack("keys", "env -u XDG_RUNTIME_DIR QT_QPA_PLATFORM=offscreen");
+  const CommandRun run = RunRgbdtrack("keys", "env -u XDG_RUNTIME_DIR " + kQtChildEnv);
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_EQ(run.err.find("XDG_RUNTIME_DIR"), std::string::npos) << run.err;
 }
