@@ -10,6 +10,13 @@
 #include "tracking/io/vot_format.h"
 
 namespace rgbd::tracking {
+
+void CheckFrameCount(std::size_t count, const std::filesystem::path& file, int line) {
+  if (count <= static_cast<std::size_t>(kMaxSequenceFrames)) return;
+  throw DataError(file.string(), line,
+                  "more than " + std::to_string(kMaxSequenceFrames) +
+                      " frames, more than a sequence may have; refused");
+}
 const char* ToString(SequenceFormat format) {
   switch (format) {
     case SequenceFormat::kPtb:

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -34,6 +35,10 @@ struct FrameFiles {
 // frame while it reads its list is ~1 KB, and a million-line TUM list took
 // 1 GB.
 inline constexpr int kMaxSequenceFrames = 200'000;
+
+// Throws DataError(file, line) when `count` frames are more than
+// kMaxSequenceFrames (line 0: no line, e.g. frames found on disk).
+void CheckFrameCount(std::size_t count, const std::filesystem::path& file, int line = 0);
 
 // Everything known about a sequence except its pixels: cheap to read, so
 // that a 10,000-frame sequence opens at once.

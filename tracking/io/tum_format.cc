@@ -107,13 +107,6 @@ Intrinsics ReadTumCamera(const std::filesystem::path& file) {
   return camera;
 }
 
-void CheckFrameCount(std::size_t count, const std::filesystem::path& file, int line) {
-  if (count <= static_cast<std::size_t>(kMaxSequenceFrames)) return;
-  throw DataError(file.string(), line,
-                  "more than " + std::to_string(kMaxSequenceFrames) +
-                      " frames, more than a sequence may have; refused");
-}
-
 // Drops the pairs whose images are not on disk: published samples and
 // partial downloads list more frames than they hold.
 std::vector<TumPair> KeepPresent(const std::filesystem::path& dir,

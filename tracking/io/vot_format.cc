@@ -131,10 +131,7 @@ std::vector<FrameFiles> ListFrames(const std::filesystem::path& dir,
       *missing = IsFile(frame.color) ? frame.depth : frame.color;
       break;
     }
-    if (n > kMaxSequenceFrames) {
-      throw DataError(dir.string(), "more than " + std::to_string(kMaxSequenceFrames) +
-                                        " frames, more than a sequence may have; refused");
-    }
+    CheckFrameCount(static_cast<std::size_t>(n), dir);
     frames.push_back(std::move(frame));
   }
   return frames;
