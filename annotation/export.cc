@@ -529,6 +529,22 @@ std::vector<path> GroundTruthFiles(GroundTruthFormat format,
   return {};
 }
 
+std::optional<GroundTruthFormat> DetectGroundTruthFormat(const path& dir,
+                                                        const std::string& sequence_name) {
+  const std::string name = SequenceName(dir, sequence_name);
+  if (tracking::IsFile(dir / (name + ".txt"))) return GroundTruthFormat::kPtb;
+  if (tracking::IsFile(dir / "groundtruth.txt")) {
+    if (tracking::IsFile(dir / kGotAbsence) || tracking::IsFile(dir / kGotCover))
+      return GroundTruthFormat::kGot10k;
+    if (tracking::IsFile(dir / kLasotFull) || tracking::IsFile(dir / kLasotOut))
+      return GroundTruthFormat::kLasot;
+    return GroundTruthFormat::kVot;
+  }
+  if (tracking::IsFile(dir / (name + ".csv"))) return GroundTruthFormat::kCsv;
+  if (tracking::IsFile(MotFile(dir))) return GroundTruthFormat::kMot;
+  return std::nullopt;
+}
+
 std::vector<path> ExportGroundTruth(const AnnotationTrack& track,
                                     GroundTruthFormat format,
                                     const path& dir,

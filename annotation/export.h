@@ -78,6 +78,14 @@ std::vector<std::filesystem::path> GroundTruthFiles(
     const std::filesystem::path& dir,
     const std::string& sequence_name = "");
 
+// The format of the ground truth in `dir`, judged by the files there (the
+// first that matches): <name>.txt is PTB (as the sequence readers choose);
+// groundtruth.txt is GOT-10k beside absence.label or cover.label, LaSOT
+// beside full_occlusion.txt or out_of_view.txt, otherwise VOT; then
+// <name>.csv is CSV and gt/gt.txt MOT. None when there is no ground truth.
+std::optional<GroundTruthFormat> DetectGroundTruthFormat(
+    const std::filesystem::path& dir, const std::string& sequence_name = "");
+
 // Writes the track's current state in `format` into `dir` (created when
 // missing), each file atomically. A frame without a box is written as the
 // format says "no target", and the visibility as far as the format can say

@@ -8,6 +8,7 @@ add_executable(rgbdtrack
   track_command.cc
   tune_command.cc
   effort_command.cc
+  convert_command.cc
   keys_command.cc
 )
 target_link_libraries(rgbdtrack PRIVATE rgbd_tracking rgbd_annotation CLI11::CLI11)

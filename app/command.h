@@ -21,6 +21,7 @@ void RegisterEvalCommand(CLI::App& app, Action& action);
 void RegisterTrackCommand(CLI::App& app, Action& action);
 void RegisterTuneCommand(CLI::App& app, Action& action);
 void RegisterEffortCommand(CLI::App& app, Action& action);
+void RegisterConvertCommand(CLI::App& app, Action& action);
 void RegisterKeysCommand(CLI::App& app, Action& action);
 void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);
 

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   rgbd::app::RegisterTrackCommand(app, action);
   rgbd::app::RegisterTuneCommand(app, action);
   rgbd::app::RegisterEffortCommand(app, action);
+  rgbd::app::RegisterConvertCommand(app, action);
   rgbd::app::RegisterKeysCommand(app, action);
 
   try {

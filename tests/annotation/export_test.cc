@@ -349,5 +349,23 @@ TEST(ExportTest, PtbFixtureWithOcclusionSurvivesTheRichFormats) {
   }
 }
 
+TEST(ExportTest, DetectFindsTheFormatEachExportWrote) {
+  test::TempDir dir;
+  for (GroundTruthFormat format : AllGroundTruthFormats()) {
+    SCOPED_TRACE(ToString(format));
+    const auto folder = dir / ToString(format);
+    EXPECT_FALSE(DetectGroundTruthFormat(folder).has_value());  // not there yet
+    ExportGroundTruth(SampleTrack(), format, folder);
+    EXPECT_EQ(DetectGroundTruthFormat(folder), format);
+    // Under another sequence name, PTB's and CSV's files are not this sequence's.
+    const bool named = format == GroundTruthFormat::kPtb || format == GroundTruthFormat::kCsv;
+    EXPECT_EQ(DetectGroundTruthFormat(folder, "other").has_value(), !named);
+  }
+  // PTB's <name>.txt wins over a groundtruth.txt beside it, as the readers choose.
+  ExportGroundTruth(SampleTrack(), GroundTruthFormat::kPtb, dir / "vot");
+  EXPECT_EQ(DetectGroundTruthFormat(dir / "vot"), GroundTruthFormat::kPtb);
+  EXPECT_EQ(DetectGroundTruthFormat(dir / "vot", "seq"), GroundTruthFormat::kVot);
+}
+
 }  // namespace
 }  // namespace rgbd::annotation
