@@ -529,8 +529,8 @@ std::vector<path> GroundTruthFiles(GroundTruthFormat format,
   return {};
 }
 
-std::optional<GroundTruthFormat> DetectGroundTruthFormat(const path& dir,
-                                                        const std::string& sequence_name) {
+std::optional<GroundTruthFormat> DetectGroundTruthFormat(
+    const path& dir, const std::string& sequence_name) {
   const std::string name = SequenceName(dir, sequence_name);
   if (tracking::IsFile(dir / (name + ".txt"))) return GroundTruthFormat::kPtb;
   if (tracking::IsFile(dir / "groundtruth.txt")) {

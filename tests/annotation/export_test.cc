@@ -358,7 +358,8 @@ TEST(ExportTest, DetectFindsTheFormatEachExportWrote) {
     ExportGroundTruth(SampleTrack(), format, folder);
     EXPECT_EQ(DetectGroundTruthFormat(folder), format);
     // Under another sequence name, PTB's and CSV's files are not this sequence's.
-    const bool named = format == GroundTruthFormat::kPtb || format == GroundTruthFormat::kCsv;
+    const bool named =
+        format == GroundTruthFormat::kPtb || format == GroundTruthFormat::kCsv;
     EXPECT_EQ(DetectGroundTruthFormat(folder, "other").has_value(), !named);
   }
   // PTB's <name>.txt wins over a groundtruth.txt beside it, as the readers choose.

@@ -398,34 +398,68 @@ TEST_F(ConvertCommandTest, OneBadSequenceInADatasetLeavesTheOthersConverted) {
   EXPECT_EQ(tracking::ReadManifest(out / "manifest.json")[0].name, "good");
 }
 
-// The real PTB ground truth (../shared/data/ptb): PTB -> PTB and PTB ->
-// FORMAT -> PTB give the file's own bytes, FORMAT -> FORMAT the same bytes.
+// The real PTB ground truth (../shared/data/ptb, read as a dataset: its two
+// sequence folders): PTB -> FORMAT -> PTB gives the files' own bytes, FORMAT
+// -> FORMAT the same bytes.
 TEST_F(ConvertCommandTest, RealPtbGroundTruthRoundTripsByteForByte) {
   RGBD_REQUIRE_SHARED_DATA(data);
-  for (const std::string seq : {"bear_front", "new_ex_occ4"}) {
-    const fs::path source = data / "ptb" / seq;
-    const std::string original = test::ReadFile(source / (seq + ".txt"));
-    ASSERT_FALSE(original.empty());
-    const int rows = static_cast<int>(std::count(original.begin(), original.end(), '\n'));
-    for (GroundTruthFormat format : annotation::AllGroundTruthFormats()) {
-      SCOPED_TRACE(seq + " as " + Name(format));
-      const fs::path there = out_ / Name(format) / seq;
-      CommandRun run = Convert("--sequence " + source.string() + " --to " + Name(format) +
-                               " --out " + there.string());
-      ASSERT_EQ(run.status, 0) << run.output;
-      EXPECT_NE(run.out.find(std::to_string(rows) + " frames"), std::string::npos)
-          << run.out;
-      const fs::path again = out_ / ("again_" + Name(format)) / seq;
-      run = Convert("--sequence " + there.string() + " --to " + Name(format) + " --out " +
-                    again.string());
-      ASSERT_EQ(run.status, 0) << run.output;
-      EXPECT_EQ(Files(again), Files(there));
-      const fs::path back = out_ / ("back_" + Name(format)) / seq;
-      run = Convert("--sequence " + there.string() + " --to ptb --out " + back.string());
-      ASSERT_EQ(run.status, 0) << run.output;
-      EXPECT_EQ(test::ReadFile(back / (seq + ".txt")), original);
+  const std::vector<std::string> sequences = {"bear_front", "new_ex_occ4"};
+  int rows = 0;
+  for (const std::string& seq : sequences) {
+    const std::string text = test::ReadFile(data / "ptb" / seq / (seq + ".txt"));
+    ASSERT_FALSE(text.empty()) << seq;
+    rows += static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  }
+  ASSERT_EQ(rows, 281 + 51);
+  for (GroundTruthFormat format : annotation::AllGroundTruthFormats()) {
+    SCOPED_TRACE(Name(format));
+    const fs::path there = out_ / Name(format);
+    CommandRun run = Convert("--dataset " + (data / "ptb").string() + " --to " +
+                             Name(format) + " --out " + there.string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.out.find("converted 2 of 2 sequences to " + Name(format) + " in " +
+                           there.string() + " (from ptb 2; " + std::to_string(rows) +
+                           " frames"),
+              std::string::npos)
+        << run.out;
+    const fs::path again = out_ / ("again_" + Name(format));
+    run = Convert("--dataset " + there.string() + " --to " + Name(format) + " --out " +
+                  again.string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(Files(again), Files(there));
+    const fs::path back = out_ / ("back_" + Name(format));
+    run = Convert("--dataset " + there.string() + " --to ptb --out " + back.string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    for (const std::string& seq : sequences) {
+      EXPECT_EQ(test::ReadFile(back / seq / (seq + ".txt")),
+                test::ReadFile(data / "ptb" / seq / (seq + ".txt")))
+          << seq;
     }
   }
+}
+
+// MOT has no rows for frames without a box: in a sequence folder, the
+// frames on disk give the length.
+TEST_F(ConvertCommandTest, MotTakesTheLengthFromTheSequenceFolder) {
+  const fs::path seq = out_ / "occluded";
+  fs::copy(Sequence("occluded"), seq, fs::copy_options::recursive);
+  fs::remove(seq / "occluded.txt");
+  fs::create_directories(seq / "gt");
+  test::WriteFile(seq / "gt" / "gt.txt",
+                  "1,1,10,20,30,40,1,1,1\n3,1,11,20,30,40,1,1,0.25\n");
+  const CommandRun run = Convert("--sequence " + seq.string() + " --to vot --out " +
+                                 (out_ / "vot").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(
+      run.out.find("from mot; " + std::to_string(kFrames) + " frames, 2 with a box"),
+      std::string::npos)
+      << run.out;
+  const auto boxes = tracking::ReadVotGroundTruth(out_ / "vot" / "groundtruth.txt");
+  ASSERT_EQ(static_cast<int>(boxes.size()), kFrames);
+  EXPECT_EQ(boxes[2], (Box{11, 20, 30, 40}));
+  EXPECT_FALSE(boxes[1].has_value());
+  EXPECT_EQ(test::ReadFile(out_ / "vot" / "partial-occlusion.tag").substr(0, 6),
+            "0\n0\n1\n");
 }
 
 }  // namespace
