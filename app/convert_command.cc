@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -150,8 +151,8 @@ int DefaultLength(const Conversion& c, int length) {
   if (length >= 0 || c.from != GroundTruthFormat::kMot) return length;
   try {
     return tracking::ReadSequenceInfo(c.in_dir).Length();
-  } catch (const DataError&) {
-    return -1;  // a folder of ground truth alone
+  } catch (const std::exception&) {
+    return -1;  // a folder of ground truth alone (not a sequence the readers know)
   }
 }
 
