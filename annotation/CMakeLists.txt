@@ -9,5 +9,6 @@ add_library(rgbd_annotation
   timeline.cc
   review.cc
   depth_panel_data.cc
+  projection_track.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

@@ -9,6 +9,7 @@ add_executable(rgbdtrack
   tune_command.cc
   effort_command.cc
   keys_command.cc
+  project_command.cc
 )
 target_link_libraries(rgbdtrack PRIVATE rgbd_tracking rgbd_annotation CLI11::CLI11)
 # CLI11 and JSON are most of each command's compile time.

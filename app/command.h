@@ -22,6 +22,7 @@ void RegisterTrackCommand(CLI::App& app, Action& action);
 void RegisterTuneCommand(CLI::App& app, Action& action);
 void RegisterEffortCommand(CLI::App& app, Action& action);
 void RegisterKeysCommand(CLI::App& app, Action& action);
+void RegisterProjectCommand(CLI::App& app, Action& action);
 void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);
 
 }  // namespace rgbd::app

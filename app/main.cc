@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   rgbd::app::RegisterTuneCommand(app, action);
   rgbd::app::RegisterEffortCommand(app, action);
   rgbd::app::RegisterKeysCommand(app, action);
+  rgbd::app::RegisterProjectCommand(app, action);
 
   try {
     app.parse(argc, argv);

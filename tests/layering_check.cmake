@@ -1,8 +1,8 @@
 # Fails when a source file includes a header of a library it must not use
 # (DESIGN.md section 1): app -> ui -> annotation -> tracking, and inside
 # tracking core <- io <- {trackers, eval, synth}, the last three not using
-# each other, and tune above trackers and eval (it scores trackers as eval
-# does). Qt and VTK only in ui/ and app/.
+# each other, tune above trackers and eval (it scores trackers as eval
+# does), project above trackers (it segments with the depth model). Qt and VTK only in ui/ and app/.
 #   cmake -DSOURCE_DIR=<repo> -P layering_check.cmake
 # Prints every offending line as file:line and exits non-zero.
 if(NOT SOURCE_DIR)
@@ -16,13 +16,14 @@ set(allowed_tracking/trackers "tracking/core;tracking/io;tracking/trackers")
 set(allowed_tracking/eval "tracking/core;tracking/io;tracking/eval")
 set(allowed_tracking/synth "tracking/core;tracking/io;tracking/synth")
 set(allowed_tracking/tune "tracking/core;tracking/io;tracking/trackers;tracking/eval;tracking/tune")
-set(tracking_all "tracking/core;tracking/io;tracking/trackers;tracking/eval;tracking/synth;tracking/tune")
+set(allowed_tracking/project "tracking/core;tracking/io;tracking/trackers;tracking/project")
+set(tracking_all "tracking/core;tracking/io;tracking/trackers;tracking/eval;tracking/synth;tracking/tune;tracking/project")
 set(allowed_annotation "${tracking_all};annotation")
 set(allowed_ui "${tracking_all};annotation;ui")
 set(allowed_app "${tracking_all};annotation;ui;app")
-set(layers tracking/core tracking/io tracking/trackers tracking/eval tracking/synth tracking/tune annotation ui app)
+set(layers tracking/core tracking/io tracking/trackers tracking/eval tracking/synth tracking/tune tracking/project annotation ui app)
 # Folders whose sources must not include Qt or VTK.
-set(toolkit_free tracking/core tracking/io tracking/trackers tracking/eval tracking/synth tracking/tune annotation)
+set(toolkit_free tracking/core tracking/io tracking/trackers tracking/eval tracking/synth tracking/tune tracking/project annotation)
 
 set(violations 0)
 set(checked 0)

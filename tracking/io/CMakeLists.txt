@@ -9,6 +9,7 @@ add_library(rgbd_tracking_io
   jpeg_decoder.cc
   json_file.cc
   png_decoder.cc
+  poses.cc
   ptb_format.cc
   sequence.cc
   sequence_info.cc

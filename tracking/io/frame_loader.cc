@@ -234,6 +234,26 @@ bool SameSizeMaybeTurned(const cv::Size& declared, int width, int height) {
 
 }  // namespace
 
+cv::Mat LoadDepth(const SequenceInfo& info, int index) {
+  if (index < 0 || index >= info.Length()) {
+    throw std::out_of_range("LoadDepth: frame " + std::to_string(index) + " of " +
+                            std::to_string(info.Length()));
+  }
+  const FrameFiles& files = info.frames[static_cast<std::size_t>(index)];
+  if (!info.dir.empty()) RequireInSequence(files.depth, info.dir);
+  const Intrinsics& camera = info.camera;
+  const cv::Mat raw = ReadImage(files.depth, cv::IMREAD_UNCHANGED, [&](const cv::Size& size) {
+    if (size.width != camera.width || size.height != camera.height) {
+      throw DataError(files.depth.string(), CameraSizeProblem(size, camera));
+    }
+  });
+  CheckDepth(raw, files.depth);
+  if (raw.cols != camera.width || raw.rows != camera.height) {
+    throw DataError(files.depth.string(), CameraSizeProblem(raw.size(), camera));
+  }
+  return DecodeDepth(raw, info.depth_encoding);
+}
+
 cv::Mat ReadImageFile(const std::filesystem::path& file, int flags) {
   return ReadImage(file, flags, nullptr);
 }

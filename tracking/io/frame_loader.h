@@ -20,6 +20,12 @@ namespace rgbd::tracking {
 // info.dir is empty). Throws std::out_of_range for a bad index.
 RgbdFrame LoadFrame(const SequenceInfo& info, int index);
 
+// Only the depth of frame `index` (CV_16UC1 millimetres), for what reads no
+// colour (the depth-consistency check of a camera trajectory): the depth
+// checks of LoadFrame, and its size must be the intrinsics'. Throws
+// DataError naming the file and std::out_of_range for a bad index.
+cv::Mat LoadDepth(const SequenceInfo& info, int index);
+
 // The largest image file and image that are read: a frame of the datasets
 // is well under 1 MB and 1280x720; the caps keep a hostile frame (a symlink
 // to /dev/zero, a small PNG declaring 20000x20000) from taking gigabytes.

@@ -49,6 +49,12 @@ struct SequenceInfo {
   DepthEncoding depth_encoding = DepthEncoding::kPtbRotated;
   Intrinsics camera;
   std::vector<FrameFiles> frames;
+  // The recording's clock at timestamp 0 (microseconds): the frames'
+  // timestamps plus this are the times their files were stamped with, which
+  // a camera trajectory (poses.h) is stamped with too. 0 where the format
+  // keeps its timestamps as recorded (PTB, VOT); the first colour
+  // timestamp for TUM, whose times start from 0 here.
+  int64_t clock_origin_us = 0;
 
   // init.txt (PTB's "x,y,w,h", read in every format), else the first
   // ground-truth box; none for a TUM recording without init.txt.

@@ -23,32 +23,6 @@ bool AllDigits(const std::string& text) {
   });
 }
 
-// "1305031102.175304" as whole microseconds: a double holds only about 16
-// significant digits, which at this magnitude is a quarter of a microsecond.
-int64_t ParseTimestampUs(const std::string& text,
-                         const std::filesystem::path& file,
-                         int line) {
-  const std::size_t dot = text.find('.');
-  const std::string whole = text.substr(0, dot);
-  const std::string fraction = dot == std::string::npos ? "" : text.substr(dot + 1);
-  if (AllDigits(whole) && whole.size() < 12 &&
-      (fraction.empty() || AllDigits(fraction))) {
-    int64_t us = std::stoll(whole) * 1000000;
-    std::string digits = fraction.substr(0, 7);
-    digits.resize(7, '0');
-    us += std::stoll(digits.substr(0, 6)) + (digits[6] >= '5' ? 1 : 0);
-    return us;
-  }
-  const double seconds = ParseNumber(text, file, line, "timestamp");
-  // 1e11 s is the year 5138; beyond it microseconds would overflow (a
-  // timestamp without its dot, "1305031102175304", reads as 4e7 years).
-  if (!(std::fabs(seconds) < kMaxTimestampSeconds)) {
-    throw DataError(file.string(), line,
-                    "timestamp \"" + Excerpt(text, 40) + "\" is not a time in seconds");
-  }
-  return std::llround(seconds * 1e6);
-}
-
 bool NamesDepth(const std::string& file) {
   return ToLower(file).find("depth") != std::string::npos;
 }
@@ -139,6 +113,30 @@ std::vector<TumPair> KeepPresent(const std::filesystem::path& dir,
 
 }  // namespace
 
+int64_t ParseTumTimestampUs(const std::string& text,
+                         const std::filesystem::path& file,
+                         int line) {
+  const std::size_t dot = text.find('.');
+  const std::string whole = text.substr(0, dot);
+  const std::string fraction = dot == std::string::npos ? "" : text.substr(dot + 1);
+  if (AllDigits(whole) && whole.size() < 12 &&
+      (fraction.empty() || AllDigits(fraction))) {
+    int64_t us = std::stoll(whole) * 1000000;
+    std::string digits = fraction.substr(0, 7);
+    digits.resize(7, '0');
+    us += std::stoll(digits.substr(0, 6)) + (digits[6] >= '5' ? 1 : 0);
+    return us;
+  }
+  const double seconds = ParseNumber(text, file, line, "timestamp");
+  // 1e11 s is the year 5138; beyond it microseconds would overflow (a
+  // timestamp without its dot, "1305031102175304", reads as 4e7 years).
+  if (!(std::fabs(seconds) < kMaxTimestampSeconds)) {
+    throw DataError(file.string(), line,
+                    "timestamp \"" + Excerpt(text, 40) + "\" is not a time in seconds");
+  }
+  return std::llround(seconds * 1e6);
+}
+
 Intrinsics TumFreiburg1Intrinsics() {
   Intrinsics camera;
   camera.fx = 517.3;
@@ -160,7 +158,7 @@ std::vector<TumEntry> ReadTumList(const std::filesystem::path& file) {
     }
     CheckFrameCount(entries.size() + 1, file, line.number);
     folder.Resolve(fields[1], file, line.number);
-    entries.push_back({ParseTimestampUs(fields[0], file, line.number), fields[1]});
+    entries.push_back({ParseTumTimestampUs(fields[0], file, line.number), fields[1]});
   }
   return entries;
 }
@@ -228,8 +226,8 @@ std::vector<TumPair> ReadTumAssociations(const std::filesystem::path& file) {
       depth_first = DepthComesFirst(fields[1], fields[3], file, line.number);
       decided = true;
     }
-    const TumEntry a{ParseTimestampUs(fields[0], file, line.number), fields[1]};
-    const TumEntry b{ParseTimestampUs(fields[2], file, line.number), fields[3]};
+    const TumEntry a{ParseTumTimestampUs(fields[0], file, line.number), fields[1]};
+    const TumEntry b{ParseTumTimestampUs(fields[2], file, line.number), fields[3]};
     pairs.push_back(depth_first ? TumPair{b, a} : TumPair{a, b});
   }
   return pairs;
@@ -266,6 +264,7 @@ SequenceInfo ReadTumSequence(const std::filesystem::path& dir, double max_differ
   pairs = KeepPresent(dir, std::move(pairs), list);
 
   const int64_t t0 = pairs.front().color.timestamp_us;
+  info.clock_origin_us = t0;
   info.frames.reserve(pairs.size());
   for (const TumPair& pair : pairs) {
     FrameFiles frame;

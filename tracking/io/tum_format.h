@@ -49,6 +49,14 @@ std::vector<TumPair> AssociateTum(std::vector<TumEntry> color,
 // Throws DataError(file, line).
 std::vector<TumPair> ReadTumAssociations(const std::filesystem::path& file);
 
+// A TUM timestamp in seconds ("1305031102.175304") as whole microseconds,
+// parsed exactly: a double holds only about 16 significant digits, which at
+// this magnitude is a quarter of a microsecond. Throws DataError(file, line)
+// when `text` is not a time in seconds.
+int64_t ParseTumTimestampUs(const std::string& text,
+                            const std::filesystem::path& file,
+                            int line);
+
 // The Freiburg 1 intrinsics published with the dataset.
 Intrinsics TumFreiburg1Intrinsics();
 

@@ -7,6 +7,7 @@ foreach(name
     jpeg_decoder
     json_file
     png_decoder
+    poses
     ptb_format
     sequence
     sequence_info

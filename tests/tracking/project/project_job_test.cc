@@ -1,0 +1,221 @@
+#include "tracking/project/project_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_support.h"
+#include "tracking/core/data_error.h"
+#include "tracking/io/poses.h"
+#include "tracking/io/sequence_info.h"
+#include "tracking/synth/synth_scene.h"
+
+namespace rgbd::tracking {
+namespace {
+
+using rgbd::test::TempDir;
+
+// Frames where the projection and the ground truth disagree about having a
+// box, and how many of them are more than `slack` frames from a frame where
+// they agree (a boundary of the "no box" stretch moved by up to `slack`).
+struct Agreement {
+  double mean_iou = 0.0;
+  int both = 0;
+  int presence_differs = 0;
+  int presence_differs_beyond_slack = 0;
+  int iou_at_least_90 = 0;
+};
+
+Agreement Compare(const std::vector<MaybeBox>& truth,
+                  const std::vector<ProjectedObject>& frames,
+                  int slack) {
+  Agreement a;
+  const int n = static_cast<int>(std::min(truth.size(), frames.size()));
+  for (int i = 0; i < n; ++i) {
+    const MaybeBox& t = truth[static_cast<std::size_t>(i)];
+    const MaybeBox& p = frames[static_cast<std::size_t>(i)].box;
+    if (t && p) {
+      const double iou = Iou(*t, *p);
+      a.mean_iou += iou;
+      a.iou_at_least_90 += iou >= 0.9 ? 1 : 0;
+      ++a.both;
+    }
+    if (t.has_value() == p.has_value()) continue;
+    ++a.presence_differs;
+    bool near = false;
+    for (int j = std::max(0, i - slack); j <= std::min(n - 1, i + slack); ++j) {
+      near = near || truth[static_cast<std::size_t>(j)].has_value() == p.has_value();
+    }
+    a.presence_differs_beyond_slack += near ? 0 : 1;
+  }
+  if (a.both > 0) a.mean_iou /= a.both;
+  return a;
+}
+
+// A static box on the floor of a furnished room, the camera panning and
+// moving sideways past it; the camera's poses written as a TUM trajectory
+// stamped `pose_lag_s` later than the frames (pose time = frame time +
+// pose_lag_s).
+SynthSpec StaticTargetSpec() {
+  SynthSpec s;
+  s.name = "static_box";
+  s.seed = 23;
+  s.num_frames = 40;
+  s.target = SynthTargetKind::kRigid;
+  s.rigid_shape = SynthRigidShape::kBox;
+  s.target_scale = 1.4;  // ~0.5 m
+  s.path = {Eigen::Vector3d(0.0, 2.2, 0.25)};
+  s.clutter = 5;
+  // Looking down at it, sliding 0.7 m to the left while turning right to
+  // keep it in view: its front and left side are seen.
+  s.camera_motion.pitch_deg = 25.0;
+  s.camera_motion.pan_amplitude_deg = 15.0;
+  s.camera_motion.pan_period_s = 2.0;
+  s.camera_motion.dolly_amplitude = Eigen::Vector3d(-0.7, 0.2, 0.1);
+  s.camera_motion.dolly_period_s = 2.5;
+  s.camera_motion.shake_deg = 1.0;
+  return s.WithImageSize(320, 240);
+}
+
+void WriteTrajectory(const SynthScene& scene, double pose_lag_s, const std::filesystem::path& file) {
+  std::string text = "# timestamp tx ty tz qx qy qz qw\n";
+  for (int i = 0; i < scene.NumFrames(); ++i) {
+    const Eigen::Isometry3d world_from_camera = scene.CameraFromWorld(i).inverse();
+    const Eigen::Quaterniond q(world_from_camera.linear());
+    const Eigen::Vector3d t = world_from_camera.translation();
+    char line[256];
+    // Frames are stamped at 30 fps from 0 (WriteSynthSequence); the poses
+    // from 1000 s on, as a capture clock would.
+    std::snprintf(line, sizeof line, "%.6f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n",
+                  1000.0 + i / scene.Spec().fps + pose_lag_s, t.x(), t.y(), t.z(), q.x(), q.y(),
+                  q.z(), q.w());
+    text += line;
+  }
+  rgbd::test::WriteFile(file, text);
+}
+
+TEST(ProjectJobTest, SyntheticStaticTargetMatchesTheExactGroundTruth) {
+  TempDir dir;
+  const SynthSpec spec = StaticTargetSpec();
+  ASSERT_TRUE(WriteSynthSequence(spec, dir / "seq"));
+  const SynthScene scene(spec);
+  constexpr double kLag = 0.040;
+  WriteTrajectory(scene, kLag, dir / "poses.txt");
+  SequenceInfo info = ReadSequenceInfo(dir / "seq");
+  info.clock_origin_us = 1'000'000'000;  // the trajectory's clock at frame time 0
+  ASSERT_EQ(info.Length(), 40);
+  // The exact ground truth: the minimal box of the target's visible pixels.
+  const std::vector<MaybeBox>& truth = info.ground_truth;
+  int visible = 0;
+  for (const MaybeBox& b : truth) visible += b ? 1 : 0;
+  ASSERT_GE(visible, 30);  // the scene must show the target most of the time
+  // Two drawn boxes from different places of the camera (the dolly's two ends).
+  std::vector<ReferenceBox> references;
+  for (int frame : {0, 19}) {
+    ASSERT_TRUE(truth[static_cast<std::size_t>(frame)]) << frame;
+    references.push_back({frame, *truth[static_cast<std::size_t>(frame)]});
+  }
+  ProjectJobOptions options;
+  options.offset_pairs = 12;
+  options.offset_gap = 2;
+  const auto start = std::chrono::steady_clock::now();
+  const std::optional<ProjectJobResult> result =
+      RunProjectJob(info, ReadTrajectory(dir / "poses.txt", info.Length()), references, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(result);
+  ASSERT_TRUE(result->estimate && result->estimate->found);
+  const Agreement a = Compare(truth, result->frames, 2);
+  std::printf("synthetic: offset %.4f s (true %.3f), model %d points, IoU >= 0.9 on %d of %d "
+              "frames with both boxes (%d visible), mean IoU %.3f, presence differs on %d, "
+              "%.2f s\n",
+              result->time_offset_s, kLag, result->model_points, a.iou_at_least_90, a.both,
+              visible, a.mean_iou, a.presence_differs, seconds);
+  if (std::getenv("RGBD_DEBUG_PROJECT")) {
+    for (int px : result->reference_pixels) std::printf("reference pixels %d\n", px);
+    for (int i = 0; i < info.Length(); ++i) {
+      std::printf("%d truth %s projected %s share %.3f\n", i,
+                  ToString(truth[static_cast<std::size_t>(i)]).c_str(),
+                  ToString(result->frames[static_cast<std::size_t>(i)].box).c_str(),
+                  result->frames[static_cast<std::size_t>(i)].visible_share);
+    }
+  }
+  EXPECT_NEAR(result->time_offset_s, kLag, 0.005);
+  // Issue 18: IoU >= 0.9 with the exact ground truth on >= 95 % of the
+  // frames where the target is visible.
+  EXPECT_GE(a.iou_at_least_90, std::ceil(0.95 * visible));
+  EXPECT_EQ(a.presence_differs_beyond_slack, 0);
+}
+
+TEST(ProjectJobTest, RealCartonFromThreeDrawnBoxes) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  const std::filesystem::path seq = data / "real" / "tum_fr1_rpy_carton";
+  const SequenceInfo info = ReadSequenceInfo(seq);
+  ASSERT_EQ(info.Length(), 150);
+  const std::vector<MaybeBox>& truth = info.ground_truth;
+  ASSERT_EQ(truth.size(), 150u);
+  // The "drawn" boxes: the sequence's own ground truth on three frames where
+  // the whole carton is in view, seen from three stretches of the recording
+  // (before, between and after its two exits from the view), as a person
+  // would draw them.
+  std::vector<ReferenceBox> references;
+  for (int frame : {12, 60, 145}) {
+    ASSERT_TRUE(truth[static_cast<std::size_t>(frame)]);
+    references.push_back({frame, *truth[static_cast<std::size_t>(frame)]});
+  }
+  ProjectJobOptions options;
+  // The ground truth's boxes carry a 2 px margin (README).
+  options.projection.margin_px = 2.0;
+  const auto start = std::chrono::steady_clock::now();
+  const std::optional<ProjectJobResult> result =
+      RunProjectJob(info, ReadTrajectory(seq / "poses.txt", info.Length()), references, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(result);
+  ASSERT_TRUE(result->estimate && result->estimate->found);
+  const Agreement a = Compare(truth, result->frames, 2);
+  std::printf("carton: offset %.4f s over %d pairs, model %d points, mean IoU %.3f over %d "
+              "frames, presence differs on %d (%d beyond +-2 frames), %.2f s\n",
+              result->time_offset_s, result->estimate->pairs_used, result->model_points,
+              a.mean_iou, a.both, a.presence_differs, a.presence_differs_beyond_slack, seconds);
+  // Issue 18's acceptance: the offset within 10 ms of -20 ms, mean IoU >= 0.8,
+  // the same "no box" frames within +-2.
+  EXPECT_NEAR(result->time_offset_s, -0.020, 0.010);
+  EXPECT_GE(a.mean_iou, 0.8);
+  EXPECT_GE(a.both, 90);
+  EXPECT_EQ(a.presence_differs_beyond_slack, 0);
+}
+
+TEST(ProjectJobTest, RefusesReferencesItCannotUse) {
+  RGBD_REQUIRE_SHARED_DATA(data);
+  const std::filesystem::path seq = data / "real" / "tum_fr1_rpy_carton";
+  const SequenceInfo info = ReadSequenceInfo(seq);
+  const CameraTrajectory trajectory = ReadTrajectory(seq / "poses.txt", info.Length());
+  ProjectJobOptions options;
+  options.time_offset_s = -0.02;
+  EXPECT_THROW(RunProjectJob(info, trajectory, {{150, Box{1, 1, 10, 10}}}, options),
+               std::invalid_argument);
+  EXPECT_THROW(RunProjectJob(info, trajectory, {}, options), std::invalid_argument);
+  // A trajectory that ends before the sequence starts: no pose for the box.
+  TempDir dir;
+  rgbd::test::WriteFile(dir / "poses.txt", "1.0 0 0 0 0 0 0 1\n1.01 0 0 0 0 0 0 1\n");
+  try {
+    RunProjectJob(info, ReadTrajectory(dir / "poses.txt", 150), {{12, *info.ground_truth[12]}},
+                  options);
+    ADD_FAILURE() << "projected without a pose";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("reference frame 12 has no camera pose"),
+              std::string::npos)
+        << e.what();
+  }
+  // Cancelled.
+  EXPECT_FALSE(RunProjectJob(info, trajectory, {{12, *info.ground_truth[12]}}, options,
+                             [](double) { return false; }));
+}
+
+}  // namespace
+}  // namespace rgbd::tracking
