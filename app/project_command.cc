@@ -1,5 +1,6 @@
 // rgbdtrack project: ground truth of a static object seen by a moving camera
 // with known poses (issue 18), from boxes drawn on a few frames.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>

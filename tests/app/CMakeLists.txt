@@ -36,3 +36,9 @@ target_compile_definitions(app_tune_command_test PRIVATE
   RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_tune_command_test rgbdtrack)
+
+rgbd_test(NAME app_project_command_test SOURCES project_command_test.cc LIBS rgbd_tracking)
+target_compile_definitions(app_project_command_test PRIVATE
+  RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+  RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_project_command_test rgbdtrack)

@@ -164,6 +164,8 @@ TEST(TumFormatTest, ReadsTheSampleFramesThatAreOnDisk) {
   EXPECT_EQ(info.camera.width, 640);
   EXPECT_EQ(info.camera.height, 480);
   EXPECT_EQ(info.frames[0].color_timestamp_us, 0);
+  // The recording's clock, for camera trajectories stamped on it.
+  EXPECT_EQ(info.clock_origin_us, kFirstUs);
   // Frame 14 is 34.457092 s: 34.423709 has no depth twin in the lists.
   EXPECT_EQ(info.frames[14].color, data / "tum-sample/rgb/1628069034.457092.png");
   EXPECT_EQ(info.frames[14].color_timestamp_us, 1628069034457092 - kFirstUs);
