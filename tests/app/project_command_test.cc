@@ -30,7 +30,7 @@ TEST(ProjectCommandTest, WritesGroundTruthOfTheCartonAndRefusesToOverwrite) {
   const std::vector<std::string> lines =
       tracking::ReadFrameLines(out.path() / "groundtruth.txt");
   EXPECT_EQ(lines.size(), 150u);
-  EXPECT_EQ(lines[30], "NaN,NaN,NaN,NaN");  // the carton is out of view
+  EXPECT_EQ(lines[30], "nan,nan,nan,nan");  // the carton is out of view (VOT writes nan)
   EXPECT_TRUE(std::filesystem::exists(out.path() / "partial-occlusion.tag"));
 
   // Again: refused without --force, done with it.
