@@ -9,6 +9,7 @@ set(rgbd_fuzz_targets
   ptb_sequence:rgbd_tracking_io
   ptb_text:rgbd_tracking_io
   tum:rgbd_tracking_io
+  poses:rgbd_tracking_io
   vot:rgbd_tracking_io
   dataset:rgbd_tracking_io
   annotation:rgbd_annotation
