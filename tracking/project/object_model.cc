@@ -395,8 +395,12 @@ ProjectedObject ProjectObject(const ObjectModel& model,
   if (result.visible_points == 0 || result.visible_share < options.min_visible_share) {
     return result;
   }
-  const Box raw{left - options.margin_px, top - options.margin_px,
-                right - left + 2 * options.margin_px, bottom - top + 2 * options.margin_px};
+  // Whole pixels, as ground truth is written: the pixels the points cover.
+  const double x0 = std::floor(left - options.margin_px + 1e-6);
+  const double y0 = std::floor(top - options.margin_px + 1e-6);
+  const double x1 = std::ceil(right + options.margin_px - 1e-6);
+  const double y1 = std::ceil(bottom + options.margin_px - 1e-6);
+  const Box raw{x0, y0, x1 - x0, y1 - y0};
   const MaybeBox clipped = ClipToImage(raw, width, height);
   if (!clipped || clipped->w < options.min_box_px || clipped->h < options.min_box_px) {
     return result;

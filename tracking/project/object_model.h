@@ -121,7 +121,8 @@ struct ProjectionOptions {
   double min_visible_share = 0.02;
   double min_box_px = 4.0;
   // Pixels added on each side of the minimal box of the visible points
-  // (each point also covers half a voxel around it).
+  // (each point also covers half a voxel around it, at least half a pixel);
+  // the box is then rounded out to whole pixels.
   double margin_px = 0.0;
   // Partly occluded when under this share of what the object would show
   // unoccluded (self-hidden points aside) is visible in the image.
