@@ -149,6 +149,31 @@ TEST(ProjectJobTest, SyntheticStaticTargetMatchesTheExactGroundTruth) {
   // frames where the target is visible.
   EXPECT_GE(a.iou_at_least_90, std::ceil(0.95 * visible));
   EXPECT_EQ(a.presence_differs_beyond_slack, 0);
+
+  // The same poses as ScanNet's per-frame matrices (pose/<n>.txt): no
+  // offset to estimate, the same boxes as with the exact offset.
+  std::filesystem::create_directories(dir / "pose");
+  for (int i = 0; i < scene.NumFrames(); ++i) {
+    const Eigen::Matrix4d m = scene.CameraFromWorld(i).inverse().matrix();
+    std::string text;
+    for (int r = 0; r < 4; ++r) {
+      char row[160];
+      std::snprintf(row, sizeof row, "%.12f %.12f %.12f %.12f\n", m(r, 0), m(r, 1), m(r, 2),
+                    m(r, 3));
+      text += row;
+    }
+    rgbd::test::WriteFile(dir / "pose" / (std::to_string(i) + ".txt"), text);
+  }
+  const std::optional<ProjectJobResult> per_frame =
+      RunProjectJob(info, ReadTrajectory(dir / "pose", info.Length()), references, options);
+  ASSERT_TRUE(per_frame);
+  EXPECT_FALSE(per_frame->estimate);
+  EXPECT_EQ(per_frame->time_offset_s, 0.0);
+  const Agreement b = Compare(truth, per_frame->frames, 2);
+  std::printf("synthetic, per-frame poses: IoU >= 0.9 on %d of %d, mean IoU %.3f\n",
+              b.iou_at_least_90, b.both, b.mean_iou);
+  EXPECT_GE(b.iou_at_least_90, std::ceil(0.95 * visible));
+  EXPECT_EQ(b.presence_differs_beyond_slack, 0);
 }
 
 TEST(ProjectJobTest, RealCartonFromThreeDrawnBoxes) {
