@@ -10,6 +10,7 @@ add_executable(rgbdtrack
   effort_command.cc
   convert_command.cc
   keys_command.cc
+  project_command.cc
 )
 target_link_libraries(rgbdtrack PRIVATE rgbd_tracking rgbd_annotation CLI11::CLI11)
 # CLI11 and JSON are most of each command's compile time.

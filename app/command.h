@@ -23,6 +23,7 @@ void RegisterTuneCommand(CLI::App& app, Action& action);
 void RegisterEffortCommand(CLI::App& app, Action& action);
 void RegisterConvertCommand(CLI::App& app, Action& action);
 void RegisterKeysCommand(CLI::App& app, Action& action);
+void RegisterProjectCommand(CLI::App& app, Action& action);
 void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);
 
 }  // namespace rgbd::app

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   rgbd::app::RegisterEffortCommand(app, action);
   rgbd::app::RegisterConvertCommand(app, action);
   rgbd::app::RegisterKeysCommand(app, action);
+  rgbd::app::RegisterProjectCommand(app, action);
 
   try {
     app.parse(argc, argv);
