@@ -274,16 +274,9 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
     CheckNames(entries, dir / "list.txt");
   } else {
     from_listing = true;
-    std::vector<std::string> names;
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (!name.empty() && name[0] != '.' && IsFolder(entry.path()) &&
-          HasGroundTruth(entry.path())) {
-        names.push_back(name);
-      }
-    }
-    std::sort(names.begin(), names.end());
+    std::vector<std::string> names = ListSubfolders(
+        dir, [](const std::filesystem::path& sub) { return HasGroundTruth(sub); });
+    CheckSequenceCount(names.size(), dir);
     for (std::string& name : names) entries.push_back({std::move(name), {}});
   }
   if (entries.empty()) {
@@ -375,11 +368,30 @@ std::filesystem::path ResultsFile(const std::filesystem::path& results_dir,
 std::vector<std::string> ListTrackers(const std::filesystem::path& results_dir) {
   if (!IsFolder(results_dir))
     throw DataError(results_dir.string(), "no such results folder");
+  return ListSubfolders(results_dir, [](const std::filesystem::path&) { return true; });
+}
+
+std::vector<std::string> ListSubfolders(
+    const std::filesystem::path& dir,
+    const std::function<bool(const std::filesystem::path&)>& keep,
+    std::size_t max_entries) {
   std::vector<std::string> names;
+  std::size_t seen = 0;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(results_dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!name.empty() && name[0] != '.' && IsFolder(entry.path())) names.push_back(name);
+  for (auto it = std::filesystem::directory_iterator(dir, ec);
+       !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec)) {
+    if (++seen > max_entries) {
+      throw DataError(dir.string(),
+                      "more than " + std::to_string(max_entries) +
+                          " entries, more than a folder listed without a manifest may hold; "
+                          "refused (list its sequences in manifest.json, manifest.csv or "
+                          "list.txt)");
+    }
+    const std::string name = it->path().filename().string();
+    if (!name.empty() && name[0] != '.' && IsFolder(it->path()) && keep(it->path())) {
+      names.push_back(name);
+    }
   }
   std::sort(names.begin(), names.end());
   return names;

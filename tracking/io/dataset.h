@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,6 +109,19 @@ std::filesystem::path ResultsFile(const std::filesystem::path& results_dir,
 // The subfolders of `results_dir` (hidden ones excepted), by name. Throws
 // DataError when it is not a folder.
 std::vector<std::string> ListTrackers(const std::filesystem::path& results_dir);
+
+// A folder listed without a manifest is read entry by entry; one with more
+// than this many entries (a download's million files) is refused, naming
+// it, before its names are kept or looked at.
+inline constexpr std::size_t kMaxListedEntries = 1'000'000;
+
+// The names of the non-hidden subfolders of `dir` for which `keep` is true,
+// sorted. Throws DataError naming `dir` when it holds more than
+// `max_entries` entries of any kind.
+std::vector<std::string> ListSubfolders(
+    const std::filesystem::path& dir,
+    const std::function<bool(const std::filesystem::path&)>& keep,
+    std::size_t max_entries = kMaxListedEntries);
 
 // Reads a PTB results file. The confidence comes from its 6th column or,
 // when a sibling <seq>.conf exists (one value a line, as many lines as the

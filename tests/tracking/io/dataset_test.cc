@@ -389,6 +389,26 @@ TEST(DatasetTest, ResultsCarryConfidenceInAColumnOrAConfFile) {
   ExpectDataError([&] { ReadTrackerResults(file); }, "bear.txt", 2);
 }
 
+TEST(DatasetTest, AFolderListedWithoutAManifestIsBoundedInEntries) {
+  test::TempDir dir;
+  for (const char* name : {"b", "a", ".hidden", "c"}) fs::create_directories(dir / name);
+  test::WriteFile(dir / "notes.txt", "x");
+  const auto all = [](const fs::path&) { return true; };
+  EXPECT_EQ(ListSubfolders(dir.path(), all), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(ListSubfolders(dir.path(), [](const fs::path& p) { return p.filename() != "b"; }),
+            (std::vector<std::string>{"a", "c"}));
+  // Five entries of every kind (the hidden folder and the file count: they
+  // cost the listing as much): four are refused, naming the folder.
+  EXPECT_EQ(ListSubfolders(dir.path(), all, 5).size(), 3u);
+  try {
+    ListSubfolders(dir.path(), all, 4);
+    ADD_FAILURE() << "no DataError";
+  } catch (const DataError& e) {
+    EXPECT_EQ(e.file(), dir.path().string());
+    EXPECT_NE(std::string(e.what()).find("more than 4 entries"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DatasetTest, TableCategoriesInThePapersOrder) {
   EXPECT_EQ(TableCategories().size(), 11u);
   EXPECT_EQ(TableCategories()[0], "human");
