@@ -70,6 +70,7 @@ if(RGBD_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(RGBD_BUILD_TESTS)
   enable_testing()

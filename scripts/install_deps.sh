@@ -16,6 +16,9 @@ packages=(
   libgtest-dev libbenchmark-dev xvfb xauth fonts-dejavu-core libgl1-mesa-dri
   # the sanitizer build and the fuzz targets of tests/fuzz (clang's libFuzzer)
   clang libclang-rt-14-dev
+  # the install tests (tests/install): cpack's Debian package and its computed
+  # Depends, the desktop entry's validator, man to render the pages
+  dpkg-dev desktop-file-utils man-db groff-base
 )
 
 missing=()
