@@ -68,12 +68,11 @@ set(CPACK_PACKAGE_NAME rgbdtrack)
 set(CPACK_PACKAGE_VENDOR rgbdtrack)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "annotate, track and benchmark RGBD (colour + depth) video")
-set(CPACK_PACKAGE_DESCRIPTION
-    "A desktop tool for RGBD video: annotate sequences frame by frame, run trackers, and\n"
-    "benchmark them with the protocol of the Princeton Tracking Benchmark. One binary,\n"
-    "rgbdtrack, with subcommands: annotate, synth, info, eval, track, tune, effort,\n"
-    "convert, keys.")
-string(JOIN "" CPACK_PACKAGE_DESCRIPTION ${CPACK_PACKAGE_DESCRIPTION})
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+  "A desktop tool for RGBD video: annotate sequences frame by frame, run\n"
+  "trackers, and benchmark them with the protocol of the Princeton Tracking\n"
+  "Benchmark. One binary, rgbdtrack, with subcommands: annotate, synth, info,\n"
+  "eval, track, tune, effort, convert, keys.")
 set(CPACK_PACKAGE_CONTACT "${RGBD_PACKAGE_MAINTAINER}")
 set(CPACK_GENERATOR DEB)
 set(CPACK_STRIP_FILES ON)
