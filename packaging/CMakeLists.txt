@@ -22,10 +22,11 @@ install(DIRECTORY ${cli_docs_dir}/man1 DESTINATION ${CMAKE_INSTALL_MANDIR})
 install(FILES ${cli_docs_dir}/completion/rgbdtrack
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 
-install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/guide.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR})
-# The README's pictures, so that its links work where it is installed.
-install(FILES ${PROJECT_SOURCE_DIR}/docs/annotator.jpg ${PROJECT_SOURCE_DIR}/docs/success_test.png
+# As in the source tree (README.md, docs/guide.md and the README's pictures),
+# so that their links between each other work where they are installed.
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/docs/guide.md ${PROJECT_SOURCE_DIR}/docs/annotator.jpg
+              ${PROJECT_SOURCE_DIR}/docs/success_test.png
         DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 if(RGBD_BUILD_GUI)

@@ -249,7 +249,7 @@ function(write_man_page file command prefix see_also)
   endforeach()
   list(JOIN refs ",\n" refs)
   string(APPEND man "${refs}\n.PP\n")
-  string(APPEND man "The user guide, \\fIguide.md\\fR, and \\fIREADME.md\\fR in the package's "
+  string(APPEND man "The user guide, \\fIdocs/guide.md\\fR, and \\fIREADME.md\\fR in the "
                     "documentation folder (\\fIshare/doc/rgbdtrack\\fR).\n")
   file(WRITE "${file}" "${man}")
 endfunction()

@@ -37,7 +37,12 @@ staged)
   subcommands=$(sed -n '/^Subcommands:/,$ s/^  \([a-z]*\) .*/\1/p' "$work/help.txt")
   for sub in $subcommands; do need_file "$prefix/share/man/man1/rgbdtrack-$sub.1"; done
   need_file "$prefix/share/doc/rgbdtrack/README.md"
-  need_file "$prefix/share/doc/rgbdtrack/guide.md"
+  need_file "$prefix/share/doc/rgbdtrack/docs/guide.md"
+  # The README's links to the guide and its pictures work where it is installed.
+  for link in $(grep -o '](docs/[^)#]*)' "$prefix/share/doc/rgbdtrack/README.md" | sort -u); do
+    link=${link#](}
+    need_file "$prefix/share/doc/rgbdtrack/${link%)}"
+  done
   completion=$prefix/share/bash-completion/completions/rgbdtrack
   need_file "$completion"
   if $gui; then
@@ -116,7 +121,7 @@ deb)
   deb=${debs[0]}
   dpkg-deb -c "$deb" >"$work/deb_files.txt"
   files=(./usr/bin/rgbdtrack ./usr/share/man/man1/rgbdtrack-track.1
-         ./usr/share/bash-completion/completions/rgbdtrack ./usr/share/doc/rgbdtrack/guide.md)
+         ./usr/share/bash-completion/completions/rgbdtrack ./usr/share/doc/rgbdtrack/docs/guide.md)
   if $gui; then files+=(./usr/share/applications/rgbdtrack.desktop); fi
   for file in "${files[@]}"; do
     grep -q " $file\$" "$work/deb_files.txt" || fail "the package lacks $file"
