@@ -324,7 +324,7 @@ foreach(sub IN LISTS subcommands)
   string(APPEND cases "    ${sub}) words=\"${words}\" ;;\n")
   foreach(value IN LISTS values)
     string(REGEX MATCH "^([^=]+)=(.*)$" _ "${value}")
-    set(reply "COMPREPLY=($(compgen -W \"${CMAKE_MATCH_2}\" -- \"$cur\"))")
+    set(reply "mapfile -t COMPREPLY < <(compgen -W \"${CMAKE_MATCH_2}\" -- \"$cur\")")
     string(APPEND value_cases "    ${sub}:${CMAKE_MATCH_1}) ${reply}; return ;;\n")
   endforeach()
 endforeach()
@@ -349,7 +349,7 @@ ${value_cases}  esac
     '') words=\"${subcommand_words} ${top_words}\" ;;
 ${cases}  esac
   if [[ -z \$sub || \$cur == -* ]]; then
-    COMPREPLY=($(compgen -W \"\$words\" -- \"\$cur\"))
+    mapfile -t COMPREPLY < <(compgen -W \"\$words\" -- \"\$cur\")
   else
     COMPREPLY=()  # a value or a path: bash's file names (complete -o default)
   fi

@@ -39,10 +39,10 @@ staged)
   need_file "$prefix/share/doc/rgbdtrack/README.md"
   need_file "$prefix/share/doc/rgbdtrack/docs/guide.md"
   # The README's links to the guide and its pictures work where it is installed.
-  for link in $(grep -o '](docs/[^)#]*)' "$prefix/share/doc/rgbdtrack/README.md" | sort -u); do
+  while read -r link; do
     link=${link#](}
     need_file "$prefix/share/doc/rgbdtrack/${link%)}"
-  done
+  done < <(grep -o '](docs/[^)#]*)' "$prefix/share/doc/rgbdtrack/README.md" | sort -u)
   completion=$prefix/share/bash-completion/completions/rgbdtrack
   need_file "$completion"
   if $gui; then
@@ -117,7 +117,7 @@ deb)
   "$cpack" -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" >"$work/cpack.log" 2>&1 \
     || { cat "$work/cpack.log"; fail "cpack -G DEB"; }
   debs=("$work"/deb/rgbdtrack_*.deb)
-  [ ${#debs[@]} -eq 1 ] && [ -f "${debs[0]}" ] || fail "cpack made no rgbdtrack_*.deb"
+  if [ ${#debs[@]} -ne 1 ] || [ ! -f "${debs[0]}" ]; then fail "cpack made no rgbdtrack_*.deb"; fi
   deb=${debs[0]}
   dpkg-deb -c "$deb" >"$work/deb_files.txt"
   files=(./usr/bin/rgbdtrack ./usr/share/man/man1/rgbdtrack-track.1
