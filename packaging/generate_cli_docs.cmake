@@ -1,7 +1,8 @@
 # Writes the man pages and the bash completion of rgbdtrack from the CLI11
 # help of the built binary, so neither can drift from the options:
-#   OUT_DIR/man1/rgbdtrack.1, OUT_DIR/man1/rgbdtrack-<subcommand>.1 (one a
-#   subcommand), OUT_DIR/completion/rgbdtrack (bash).
+#   OUT_DIR/man1/rgbdtrack.1.gz, OUT_DIR/man1/rgbdtrack-<subcommand>.1.gz (one
+#   a subcommand; gzip -9, as Debian's policy asks; the roff itself is kept in
+#   OUT_DIR/roff), OUT_DIR/completion/rgbdtrack (bash).
 #   cmake -DBINARY=<rgbdtrack> -DOUT_DIR=<dir> -DVERSION=<x.y.z> -P generate_cli_docs.cmake
 # The subcommands are those the binary's --help lists. Help needs no display
 # (no Qt is started before a subcommand runs).
@@ -180,9 +181,10 @@ function(split_entry_name name names_out rest_out)
   endif()
 endfunction()
 
-# Writes one man page. command: "rgbdtrack" or "rgbdtrack track"; see_also:
-# the pages named under SEE ALSO.
-function(write_man_page file command prefix see_also)
+# Writes one man page, OUT_DIR/roff/<page>.1 and OUT_DIR/man1/<page>.1.gz.
+# command: "rgbdtrack" or "rgbdtrack track"; see_also: the pages named under
+# SEE ALSO.
+function(write_man_page command prefix see_also)
   string(REPLACE " " "-" page "${command}")
   string(TOUPPER "${page}" title)
   set(description "${${prefix}_description}")
@@ -251,7 +253,9 @@ function(write_man_page file command prefix see_also)
   string(APPEND man "${refs}\n.PP\n")
   string(APPEND man "The user guide, \\fIdocs/guide.md\\fR, and \\fIREADME.md\\fR in the "
                     "documentation folder (\\fIshare/doc/rgbdtrack\\fR).\n")
-  file(WRITE "${file}" "${man}")
+  file(WRITE "${OUT_DIR}/roff/${page}.1" "${man}")
+  file(ARCHIVE_CREATE OUTPUT "${OUT_DIR}/man1/${page}.1.gz" PATHS "${OUT_DIR}/roff/${page}.1"
+       FORMAT raw COMPRESSION GZip COMPRESSION_LEVEL 9)
 endfunction()
 
 # The option names of a parsed help (every section but Positionals and
@@ -283,8 +287,8 @@ function(completion_words prefix words_out values_out)
   set(${values_out} "${values}" PARENT_SCOPE)
 endfunction()
 
-file(REMOVE_RECURSE "${OUT_DIR}/man1" "${OUT_DIR}/completion")
-file(MAKE_DIRECTORY "${OUT_DIR}/man1" "${OUT_DIR}/completion")
+file(REMOVE_RECURSE "${OUT_DIR}/man1" "${OUT_DIR}/roff" "${OUT_DIR}/completion")
+file(MAKE_DIRECTORY "${OUT_DIR}/man1" "${OUT_DIR}/roff" "${OUT_DIR}/completion")
 
 help_lines(top_lines)
 parse_help(top "" "${top_lines}")
@@ -307,7 +311,7 @@ set(sub_pages "")
 foreach(sub IN LISTS subcommands)
   list(APPEND sub_pages "rgbdtrack-${sub}")
 endforeach()
-write_man_page("${OUT_DIR}/man1/rgbdtrack.1" "rgbdtrack" top "${sub_pages}")
+write_man_page("rgbdtrack" top "${sub_pages}")
 completion_words(top top_words top_values)
 
 # The completion: subcommand first, then that subcommand's options, the
@@ -318,7 +322,7 @@ set(value_cases "")
 foreach(sub IN LISTS subcommands)
   help_lines(lines ${sub})
   parse_help(sub ${sub} "${lines}")
-  write_man_page("${OUT_DIR}/man1/rgbdtrack-${sub}.1" "rgbdtrack ${sub}" sub "rgbdtrack")
+  write_man_page("rgbdtrack ${sub}" sub "rgbdtrack")
   completion_words(sub words values)
   list(JOIN words " " words)
   string(APPEND cases "    ${sub}) words=\"${words}\" ;;\n")

@@ -33,9 +33,9 @@ staged)
   # Only the program is installed in bin/: no test binaries, no benchmarks.
   bins=$(cd "$prefix/bin" && ls)
   [ "$bins" = "rgbdtrack" ] || fail "bin/ holds more than rgbdtrack: $bins"
-  need_file "$prefix/share/man/man1/rgbdtrack.1"
+  need_file "$prefix/share/man/man1/rgbdtrack.1.gz"
   subcommands=$(sed -n '/^Subcommands:/,$ s/^  \([a-z]*\) .*/\1/p' "$work/help.txt")
-  for sub in $subcommands; do need_file "$prefix/share/man/man1/rgbdtrack-$sub.1"; done
+  for sub in $subcommands; do need_file "$prefix/share/man/man1/rgbdtrack-$sub.1.gz"; done
   need_file "$prefix/share/doc/rgbdtrack/README.md"
   need_file "$prefix/share/doc/rgbdtrack/docs/guide.md"
   # The README's links to the guide and its pictures work where it is installed.
@@ -88,7 +88,7 @@ desktop)
 man)
   command -v man >/dev/null || skip "man not found (Debian package man-db)"
   command -v groff >/dev/null || skip "groff not found (Debian package groff-base)"
-  page=$prefix/share/man/man1/rgbdtrack-track.1
+  page=$prefix/share/man/man1/rgbdtrack-track.1.gz
   need_file "$page"
   # `man -l` renders the file; `man rgbdtrack-track` finds it on the MANPATH.
   MANWIDTH=80 man -l "$page" >"$work/track.txt" 2>"$work/man.err" || fail "man -l"
@@ -120,7 +120,7 @@ deb)
   if [ ${#debs[@]} -ne 1 ] || [ ! -f "${debs[0]}" ]; then fail "cpack made no rgbdtrack_*.deb"; fi
   deb=${debs[0]}
   dpkg-deb -c "$deb" >"$work/deb_files.txt"
-  files=(./usr/bin/rgbdtrack ./usr/share/man/man1/rgbdtrack-track.1
+  files=(./usr/bin/rgbdtrack ./usr/share/man/man1/rgbdtrack-track.1.gz
          ./usr/share/bash-completion/completions/rgbdtrack ./usr/share/doc/rgbdtrack/docs/guide.md)
   if $gui; then files+=(./usr/share/applications/rgbdtrack.desktop); fi
   for file in "${files[@]}"; do
