@@ -23,12 +23,12 @@ if(NOT RGBD_SANITIZE)
   add_test(NAME install_deb_test COMMAND ${script} deb ${args} ${CMAKE_CPACK_COMMAND})
   list(APPEND tests install_deb_test)
 endif()
-# install_stage and cpack both run the build's install script, which writes
-# the build folder's install_manifest.txt.
 set_tests_properties(${tests} PROPERTIES
   LABELS install
   SKIP_RETURN_CODE 77
   TIMEOUT 300)
+# install_stage and cpack both run the build's install script, which writes
+# the build folder's install_manifest.txt: one at a time.
 set_tests_properties(install_stage PROPERTIES RESOURCE_LOCK rgbd_install_manifest)
 if(NOT RGBD_SANITIZE)
   set_tests_properties(install_deb_test PROPERTIES RESOURCE_LOCK rgbd_install_manifest)
