@@ -2,6 +2,7 @@
 add_library(rgbd_annotation
   annotation_track.cc
   annotation_io.cc
+  annotation_location.cc
   annotation_session.cc
   journal.cc
   export.cc

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <vector>
 
 #include "annotation/annotation_io.h"
+#include "annotation/annotation_location.h"
 #include "annotation/journal.h"
 #include "annotation/timeline.h"
 #include "tracking/core/logging.h"
@@ -98,9 +100,23 @@ void AnnotationController::OnOpened() {
   OnClosed();
   ++generation_;
   const tracking::SequenceInfo& info = sequence_->sequence()->Info();
-  const std::filesystem::path file =
+  const std::filesystem::path beside =
       info.dir / (info.name + annotation::kAnnotationFileExtension);
+  const std::filesystem::path file = annotation::AnnotationFileFor(
+      info.dir, info.name, annotation::IsWritableFolder(info.dir), annotation::UserDataHome());
   try {
+    if (file != beside) {
+      // A read-only sequence folder: the annotation (and its journal) lives
+      // in the user's data folder, starting from one shipped beside the
+      // sequence if there is one.
+      std::filesystem::create_directories(file.parent_path());
+      if (!std::filesystem::exists(file) && !annotation::HasJournal(file) &&
+          std::filesystem::is_regular_file(beside)) {
+        std::filesystem::copy_file(beside, file);
+      }
+      tracking::LogInfo("The sequence folder " + info.dir.string() +
+                        " cannot be written; the annotation is kept in " + file.string());
+    }
     if (annotation::HasJournal(file)) {
       bool recover = true;
       try {

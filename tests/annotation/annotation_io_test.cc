@@ -1,5 +1,8 @@
 #include "annotation/annotation_io.h"
+#include "annotation/annotation_location.h"
 
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -249,6 +252,50 @@ TEST(AnnotationIoTest, TokensRoundTripAndUnknownOnesAreNone) {
   }
   EXPECT_FALSE(ParseVisibility("partly occluded").has_value());
   EXPECT_FALSE(ParseProvenance("Manual").has_value());
+}
+
+}  // namespace
+}  // namespace rgbd::annotation
+
+namespace rgbd::annotation {
+namespace {
+
+TEST(AnnotationLocationTest, BesideAWritableSequenceElseInTheUsersDataFolder) {
+  test::TempDir home;
+  const std::filesystem::path dir = home / "ro" / "bear";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(AnnotationFileFor(dir, "bear", true, home / "data"), dir / "bear.rgbdann");
+  const std::filesystem::path kept = AnnotationFileFor(dir, "bear", false, home / "data");
+  EXPECT_EQ(kept.filename(), "bear.rgbdann");
+  EXPECT_EQ(kept.parent_path().parent_path(), home / "data" / "rgbdtrack" / "annotations");
+  const std::string folder = kept.parent_path().filename().string();
+  ASSERT_EQ(folder.size(), std::string("bear-").size() + 16) << folder;
+  EXPECT_EQ(folder.rfind("bear-", 0), 0u) << folder;
+  // The same folder, however named, gives the same file; another folder
+  // with a sequence of the same name, another one.
+  EXPECT_EQ(AnnotationFileFor(home / "ro" / "." / "bear", "bear", false, home / "data"), kept);
+  std::filesystem::create_directories(home / "other" / "bear");
+  EXPECT_NE(AnnotationFileFor(home / "other" / "bear", "bear", false, home / "data"), kept);
+}
+
+TEST(AnnotationLocationTest, UserDataHomeAndWritableFolders) {
+  const char* saved = std::getenv("XDG_DATA_HOME");
+  const std::string restore = saved ? saved : "";
+  setenv("XDG_DATA_HOME", "/somewhere/data", 1);
+  EXPECT_EQ(UserDataHome(), std::filesystem::path("/somewhere/data"));
+  setenv("XDG_DATA_HOME", "relative/is/ignored", 1);
+  const char* home = std::getenv("HOME");
+  if (home != nullptr && home[0] == '/') {
+    EXPECT_EQ(UserDataHome(), std::filesystem::path(home) / ".local" / "share");
+  }
+  if (saved) {
+    setenv("XDG_DATA_HOME", restore.c_str(), 1);
+  } else {
+    unsetenv("XDG_DATA_HOME");
+  }
+  test::TempDir dir;
+  EXPECT_TRUE(IsWritableFolder(dir.path()));
+  EXPECT_FALSE(IsWritableFolder(dir / "missing"));
 }
 
 }  // namespace
