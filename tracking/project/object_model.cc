@@ -35,10 +35,6 @@ void RequireDepth(const cv::Mat& depth, const Intrinsics& camera, const char* wh
   }
 }
 
-Eigen::Vector3d Lift(int u, int v, double z, const Intrinsics& camera) {
-  return {(u - camera.cx) * z / camera.fx, (v - camera.cy) * z / camera.fy, z};
-}
-
 cv::Rect BoxRect(const Box& box, int width, int height) {
   if (!box.IsValid()) return {};
   const int x0 = static_cast<int>(std::floor(box.x));
@@ -163,7 +159,7 @@ cv::Mat SegmentObjectInBox(const cv::Mat& depth,
     const uint16_t* row = depth.ptr<uint16_t>(v);
     for (int u = grown.x; u < grown.x + grown.width; u += ring_step) {
       if (rect.contains(cv::Point(u, v)) || row[u] == 0 || row[u] > max_mm) continue;
-      ring.push_back(Lift(u, v, row[u] / 1000.0, camera));
+      ring.push_back(camera.BackProject(u, v, row[u] / 1000.0));
     }
   }
   const std::vector<Plane> planes = FindPlanes(std::move(ring), options);
@@ -175,7 +171,7 @@ cv::Mat SegmentObjectInBox(const cv::Mat& depth,
     uint16_t* out = kept.ptr<uint16_t>(v);
     for (int u = rect.x; u < rect.x + rect.width; ++u) {
       if (row[u] == 0 || row[u] > max_mm) continue;
-      const Eigen::Vector3d p = Lift(u, v, row[u] / 1000.0, camera);
+      const Eigen::Vector3d p = camera.BackProject(u, v, row[u] / 1000.0);
       const double tolerance =
           options.plane_tolerance_m + options.plane_tolerance_per_m2 * p.z() * p.z();
       bool background = false;
@@ -278,7 +274,7 @@ ObjectModel BuildObjectModel(const std::vector<ReferenceView>& views,
       const uint8_t* in = view.mask.ptr<uint8_t>(v);
       for (int u = 0; u < view.depth.cols; u += options.pixel_stride) {
         if (in[u] == 0 || row[u] == 0) continue;
-        const Eigen::Vector3d p = view.world_from_camera * Lift(u, v, row[u] / 1000.0, camera);
+        const Eigen::Vector3d p = view.world_from_camera * camera.BackProject(u, v, row[u] / 1000.0);
         const Eigen::Vector3d cell = (p * inv).array().floor();
         if ((cell.cwiseAbs().array() >= static_cast<double>(kVoxelHalfRange - 1)).any()) continue;
         Sum& sum = voxels[VoxelKey(static_cast<int64_t>(cell.x()), static_cast<int64_t>(cell.y()),
@@ -346,8 +342,8 @@ ProjectedObject ProjectObject(const ObjectModel& model,
   for (const Eigen::Vector3f& point : model.points) {
     const Eigen::Vector3d p = camera_from_world * point.cast<double>();
     if (p.z() < options.min_depth_m) continue;
-    Projected q{camera.fx * p.x() / p.z() + camera.cx, camera.fy * p.y() / p.z() + camera.cy,
-                p.z(), -1};
+    const Eigen::Vector2d uv = camera.Project(p);
+    Projected q{uv.x(), uv.y(), p.z(), -1};
     const double cu = std::floor((q.u - canvas_x0) / cell);
     const double cv = std::floor((q.v - canvas_y0) / cell);
     if (cu >= 0 && cv >= 0 && cu < cells_x && cv < cells_y) {

@@ -34,8 +34,9 @@ bool PairCost(const PreparedPair& pair,
   for (const Eigen::Vector3d& p : pair.points) {
     const Eigen::Vector3d q = second_from_first * p;
     if (q.z() < 0.1) continue;
-    const long u = std::lround(camera.fx * q.x() / q.z() + camera.cx);
-    const long v = std::lround(camera.fy * q.y() / q.z() + camera.cy);
+    const Eigen::Vector2d uv = camera.Project(q);
+    const long u = std::lround(uv.x());
+    const long v = std::lround(uv.y());
     if (u < 0 || v < 0 || u >= pair.second.cols || v >= pair.second.rows) continue;
     const uint16_t d = pair.second.at<uint16_t>(static_cast<int>(v), static_cast<int>(u));
     if (d == 0 || d > options.max_depth_m * 1000.0) continue;
@@ -99,7 +100,7 @@ TimeOffsetEstimate EstimateTimeOffset(
       for (int u = 0; u < first.depth.cols; u += options.pixel_stride) {
         if (row[u] == 0 || row[u] > options.max_depth_m * 1000.0) continue;
         const double z = row[u] / 1000.0;
-        p.points.emplace_back((u - camera.cx) * z / camera.fx, (v - camera.cy) * z / camera.fy, z);
+        p.points.push_back(camera.BackProject(u, v, z));
       }
     }
     if (!p.points.empty()) prepared.push_back(std::move(p));

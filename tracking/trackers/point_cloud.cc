@@ -97,8 +97,7 @@ std::array<Eigen::Vector3d, 8> BoxFrustum(const Box& box,
   for (int plane = 0; plane < 2; ++plane) {
     const double z = plane == 0 ? near_m : far_m;
     for (int i = 0; i < 4; ++i) {
-      corners[static_cast<size_t>(plane * 4 + i)] =
-          Eigen::Vector3d((us[i] - camera.cx) * z / camera.fx, (vs[i] - camera.cy) * z / camera.fy, z);
+      corners[static_cast<size_t>(plane * 4 + i)] = camera.BackProject(us[i], vs[i], z);
     }
   }
   return corners;
