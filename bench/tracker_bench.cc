@@ -5,14 +5,23 @@
 // that folder is there (RGBD_REAL_SEQUENCE names another sequence folder).
 // Compare the rows as ratios (the machines are noisy); the
 // items_per_second column is the fps on one thread.
+//
+// BM_TrackerStages/<variant>/<clip> profiles the baseline's Update stage by
+// stage (tracking/core/stage_profile.h): one counter per stage in ms per
+// frame, exclusive of the stages nested in it, "other" for the time in no
+// stage, and "<stage>%" for the largest stages' shares of the Update time.
+// Run `tracker_bench --benchmark_filter=Stages` for the profile alone.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "tracking/core/stage_profile.h"
 #include "tracking/io/sequence.h"
 #include "tracking/synth/synth_suite.h"
 #include "tracking/trackers/track_job.h"
@@ -88,6 +97,52 @@ void BM_TrackerUpdateReal(benchmark::State& state, const std::string& name) {
   RunUpdates(state, name, RealClip());
 }
 
+// Every Update of the clip, again and again, with the stage profile
+// installed; the counters are per frame.
+void BM_TrackerStages(benchmark::State& state, const std::string& name, bool real) {
+  const Clip& clip = real ? RealClip() : BenchClip();
+  std::unique_ptr<Tracker> tracker = CreateTracker(name);
+  tracker->Init(clip.frames[0], clip.init);
+  StageProfile profile;
+  int64_t update_ns = 0;
+  size_t i = 1;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    {
+      const StageProfile::Installed installed(&profile);
+      benchmark::DoNotOptimize(tracker->Update(clip.frames[i]));
+    }
+    update_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                     std::chrono::steady_clock::now() - start)
+                     .count();
+    if (++i == clip.frames.size()) {
+      state.PauseTiming();
+      tracker->Init(clip.frames[0], clip.init);
+      i = 1;
+      state.ResumeTiming();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  const auto per_frame = [](double ns) {
+    return benchmark::Counter(ns * 1e-6, benchmark::Counter::kAvgIterations);
+  };
+  for (int s = 0; s < StageProfile::kNumStages; ++s) {
+    const Stage stage = static_cast<Stage>(s);
+    std::string key(StageName(stage));
+    std::replace(key.begin(), key.end(), ' ', '_');
+    state.counters[key + "_ms"] = per_frame(static_cast<double>(profile.Nanoseconds(stage)));
+    state.counters[key + "_calls"] =
+        benchmark::Counter(static_cast<double>(profile.Calls(stage)), benchmark::Counter::kAvgIterations);
+    if (update_ns > 0) {
+      state.counters[key + "%"] =
+          100.0 * static_cast<double>(profile.Nanoseconds(stage)) / static_cast<double>(update_ns);
+    }
+  }
+  state.counters["other_ms"] =
+      per_frame(static_cast<double>(update_ns - profile.TotalNanoseconds()));
+  state.counters["update_ms"] = per_frame(static_cast<double>(update_ns));
+}
+
 // One row per name of the registry, so that new trackers appear by
 // themselves.
 const bool kRegistered = [] {
@@ -104,6 +159,15 @@ const bool kRegistered = [] {
           ->Unit(benchmark::kMillisecond)
           ->MinTime(1.0);
     }
+  }
+  // The stage profile of the full baseline (the other variants drop stages).
+  for (const bool real : {false, true}) {
+    if (real && RealSequenceDir().empty()) continue;
+    const std::string clip = real ? "real" : "synthetic";
+    benchmark::RegisterBenchmark(
+        ("BM_TrackerStages/rgbdocc/" + clip).c_str(), BM_TrackerStages, "rgbdocc", real)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(2.0);
   }
   return true;
 }();

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "tracking/core/stage_profile.h"
 #include "tracking/core/text_io.h"
 
 namespace rgbd::tracking {
@@ -30,6 +31,7 @@ Box Grown(const Box& box, double margin) {
 }
 
 cv::Mat Grey(const cv::Mat& color) {
+  const ScopedStage stage(Stage::kGrey);
   cv::Mat grey;
   cv::cvtColor(color, grey, cv::COLOR_BGR2GRAY);
   return grey;
@@ -296,6 +298,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
   // evidence of an occluder: no occlusion state.
   const bool occlusion = options_.handle_occlusion && depth_model && !sparse_depth_;
   if (depth_model) {
+    const ScopedStage stage(Stage::kDepthModel);
     candidates.erase(std::remove_if(candidates.begin(),
                                     candidates.end(),
                                     [&](const Candidate& c) {
@@ -325,25 +328,31 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
         return a.fused < b.fused;
       });
   Box chosen = best.box;
-  if (depth_model) chosen = RecentreOnDepth(frame.depth, chosen, state_.target, options_.depth);
-  if (!ClipToImage(chosen, width_, height_)) chosen = predicted;
-  state_.detector_confidence = best.detector;
   // The target's depth follows it before O_i is measured, so that a target
   // coming towards the camera is not its own occluder (an occluder is a
   // separate mode in front, which FitDepthNear does not take).
   DepthGaussian followed = state_.target;
+  state_.occlusion_likelihood = 0.0;
   if (depth_model) {
+    const ScopedStage stage(Stage::kDepthModel);
+    chosen = RecentreOnDepth(frame.depth, chosen, state_.target, options_.depth);
+    if (!ClipToImage(chosen, width_, height_)) chosen = predicted;
     followed = BlendDepth(state_.target,
                           FitDepthNear(frame.depth, chosen, state_.target, options_.depth),
                           options_.depth.learning_rate);
+    state_.occlusion_likelihood = OcclusionLikelihood(frame.depth, chosen, followed);
+  } else if (!ClipToImage(chosen, width_, height_)) {
+    chosen = predicted;
   }
-  state_.occlusion_likelihood =
-      depth_model ? OcclusionLikelihood(frame.depth, chosen, followed) : 0.0;
+  state_.detector_confidence = best.detector;
 
   if (occlusion && best.detector < options_.occlusion_max_confidence) {
     // An unsure detector may have jumped off a target that is being
     // covered: the occluder shows at the target's last box.
-    const double at_last = OcclusionLikelihood(frame.depth, box_, state_.target);
+    const double at_last = [&] {
+      const ScopedStage stage(Stage::kDepthModel);
+      return OcclusionLikelihood(frame.depth, box_, state_.target);
+    }();
     if (std::max(state_.occlusion_likelihood, at_last) > options_.occlusion_enter) {
       state_.occlusion_likelihood = std::max(state_.occlusion_likelihood, at_last);
       EnterOcclusion(frame, at_last > state_.occlusion_likelihood ? box_ : chosen);
@@ -381,6 +390,7 @@ Box BaselineTracker::Reported(const RgbdFrame& frame, const Box& box) const {
       !state_.target.IsValid()) {
     return box;
   }
+  const ScopedStage stage(Stage::kTighten);
   DepthModelOptions depth_options = options_.depth;
   depth_options.min_agreement = min_agreement_;
   // Following the depth narrows the Gaussian to the target's nearest
@@ -432,6 +442,7 @@ void BaselineTracker::EnterOcclusion(const RgbdFrame& frame, const Box& box) {
   occluded_frames_ = 0;
   depth_velocity_mm_ = 0.0;
   velocity_ = cv::Point2d();
+  const ScopedStage stage(Stage::kDepthModel);
   const Box grown = ScaledAboutCenter(box, 1.5);
   state_.occluder = FitOccluderDepth(frame.depth, grown, state_.target, options_.depth);
   // The occluder's whole extent near the target: the target reappears at
@@ -446,6 +457,7 @@ std::vector<BaselineTracker::Candidate> BaselineTracker::SegmentationCandidates(
     const RgbdFrame& frame, const cv::Rect& region) const {
   std::vector<Candidate> out;
   if (region.area() == 0) return out;
+  const ScopedStage stage(Stage::kSegmentation);
   // A quarter-resolution mask of the pixels at the target's depth and not at
   // the occluder's.
   constexpr int kStep = 4;
@@ -580,6 +592,7 @@ RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
                                            const Candidate& c,
                                            bool segmentation,
                                            DepthGaussian* own) const {
+  const ScopedStage stage(Stage::kRecovery);
   RecoveryEvidence e;
   e.detector = c.detector;
   e.segmentation = segmentation;
@@ -627,6 +640,7 @@ bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvi
 }
 
 MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {
+  const ScopedStage stage(Stage::kTighten);
   DepthModelOptions depth_options = options_.depth;
   depth_options.min_agreement = options_.visible_part_min_agreement;
   DepthGaussian extent = state_.target;

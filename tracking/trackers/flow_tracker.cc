@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "tracking/core/stage_profile.h"
+
 namespace rgbd::tracking {
 namespace {
 
@@ -57,6 +59,7 @@ FlowResult TrackBoxByFlow(const cv::Mat& previous,
     throw std::invalid_argument("TrackBoxByFlow: needs two grey images of the same size");
   }
   if (!box.IsValid()) throw std::invalid_argument("TrackBoxByFlow: invalid box");
+  const ScopedStage stage(Stage::kFlow);
 
   FlowResult result;
   const cv::Rect image(0, 0, previous.cols, previous.rows);

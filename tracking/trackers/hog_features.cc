@@ -14,6 +14,8 @@ extern "C" {
 #include <vl/hog.h>
 }
 
+#include "tracking/core/stage_profile.h"
+
 namespace rgbd::tracking {
 namespace {
 
@@ -276,15 +278,19 @@ HogFeatures ComputeHogScaled(const cv::Mat& color,
   padded.pixels_per_cell = ppc;
   padded.origin = cv::Point2d(x0, y0);
 
-  cv::Mat color_patch;
-  cv::warpAffine(
-      color, color_patch, to_source, patch_size, flags_linear, cv::BORDER_REPLICATE);
   cv::Mat gx;
   cv::Mat gy;
-  ColorGradients(color_patch, &gx, &gy);
-  RunVlHogPolar(gx, gy, cs, out.dims, 0, &padded);
+  {
+    const ScopedStage stage(Stage::kHogColor);
+    cv::Mat color_patch;
+    cv::warpAffine(
+        color, color_patch, to_source, patch_size, flags_linear, cv::BORDER_REPLICATE);
+    ColorGradients(color_patch, &gx, &gy);
+    RunVlHogPolar(gx, gy, cs, out.dims, 0, &padded);
+  }
 
   if (options.use_depth) {
+    const ScopedStage stage(Stage::kHogDepth);
     // Nearest neighbour: interpolating across a hole would invent depths.
     cv::Mat depth_patch;
     cv::warpAffine(

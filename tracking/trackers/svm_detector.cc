@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <linear.h>
 
+#include "tracking/core/stage_profile.h"
 #include "tracking/core/thread_rand.h"
 
 namespace rgbd::tracking {
@@ -202,6 +203,7 @@ void SvmDetector::Train(const RgbdFrame& frame, const Box& box) {
 }
 
 void SvmDetector::Retrain() {
+  const ScopedStage stage(Stage::kSvmTrain);
   const int dims = template_x_ * template_y_ * options_.hog.Dims();
   std::vector<const std::vector<float>*> samples;
   std::vector<double> labels;
@@ -288,6 +290,7 @@ void SvmDetector::Retrain() {
 
 std::vector<SvmDetector::Window> SvmDetector::ScoreMap(const HogFeatures& map,
                                                        double scale) const {
+  const ScopedStage stage(Stage::kSvmScore);
   std::vector<Window> out;
   if (map.cells_x < template_x_ || map.cells_y < template_y_) return out;
   const int dims = map.dims;
@@ -358,6 +361,7 @@ std::vector<Detection> SvmDetector::Detect(const RgbdFrame& frame,
     std::vector<Window> level = ScoreMap(map, s);
     all.insert(all.end(), level.begin(), level.end());
   }
+  const ScopedStage stage(Stage::kSvmScore);
   std::sort(all.begin(), all.end(), [](const Window& a, const Window& b) {
     return a.score > b.score;
   });
@@ -377,6 +381,7 @@ double SvmDetector::Score(const RgbdFrame& frame, const Box& box) const {
   if (!IsTrained()) throw std::logic_error("SvmDetector::Score before Train");
   if (!box.IsValid()) throw std::invalid_argument("SvmDetector::Score: invalid box");
   const std::vector<float> t = TemplateAt(frame, box);
+  const ScopedStage stage(Stage::kSvmScore);
   const Eigen::Map<const Eigen::VectorXf> w(weights_.data(),
                                             static_cast<Eigen::Index>(weights_.size()));
   return w.dot(Eigen::Map<const Eigen::VectorXf>(t.data(),
@@ -387,6 +392,7 @@ double SvmDetector::Score(const RgbdFrame& frame, const Box& box) const {
 void SvmDetector::Update(const RgbdFrame& frame, const Box& box) {
   if (!IsTrained()) throw std::logic_error("SvmDetector::Update before Train");
   if (!box.IsValid()) throw std::invalid_argument("SvmDetector::Update: invalid box");
+  const ScopedStage stage(Stage::kHardNegatives);
   box_ = box;
   std::vector<float> positive = TemplateAt(frame, box);
   const Eigen::Map<const Eigen::VectorXf> weights(

@@ -5,6 +5,7 @@ foreach(name
     depth_colormap
     logging
     parallel_for
+    stage_profile
     text_io
     thread_rand
   )

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/tracking/trackers/square_scene.h"
+#include "tracking/core/stage_profile.h"
 #include "tracking/eval/evaluation.h"
 #include "tracking/synth/synth_scene.h"
 #include "tracking/synth/synth_suite.h"
@@ -420,6 +421,53 @@ TEST(BaselineTrackerTest, ReplayWithShiftedStartBoxes) {
       std::printf("%-8s shift (%+.0f,%+.0f): success %.2f, centre error %.1f px\n",
                   variant, shift.x, shift.y, rate, error);
     }
+  }
+}
+
+// The stage profile sees the stages each variant runs, and changes nothing
+// of what the tracker does.
+TEST(BaselineTrackerTest, StageProfileSeesTheStagesAndChangesNothing) {
+  const Clip& clip = Demo();
+  ASSERT_TRUE(clip.truth[0].has_value());
+  for (const char* variant : {"rgb", "rgbdocc"}) {
+    BaselineTracker plain(BaselineVariant(variant), variant);
+    const std::vector<TrackResult> expected = RunOver(plain, clip, *clip.truth[0]);
+    BaselineTracker profiled(BaselineVariant(variant), variant);
+    StageProfile profile;
+    profiled.Init(clip.frames[0], *clip.truth[0]);
+    std::vector<TrackResult> got{{*clip.truth[0], 1.0}};
+    for (size_t i = 1; i < clip.frames.size(); ++i) {
+      const StageProfile::Installed installed(&profile);
+      got.push_back(profiled.Update(clip.frames[i]));
+    }
+    ASSERT_EQ(got.size(), expected.size());
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].box.has_value(), expected[i].box.has_value()) << variant << " frame " << i;
+      if (got[i].box && expected[i].box) {
+        EXPECT_EQ(ToString(*got[i].box), ToString(*expected[i].box)) << variant << " frame " << i;
+      }
+      EXPECT_EQ(got[i].confidence, expected[i].confidence) << variant << " frame " << i;
+    }
+    const int64_t updates = static_cast<int64_t>(clip.frames.size()) - 1;
+    EXPECT_EQ(profile.Calls(Stage::kGrey), updates) << variant;
+    // Three scales a frame at least, the flow's box scored besides.
+    EXPECT_GE(profile.Calls(Stage::kHogColor), 3 * updates) << variant;
+    EXPECT_GT(profile.Calls(Stage::kSvmTrain), 0) << variant;
+    EXPECT_GT(profile.Calls(Stage::kFlow), 0) << variant;
+    if (std::string(variant) == "rgb") {
+      EXPECT_EQ(profile.Calls(Stage::kHogDepth), 0);
+      EXPECT_EQ(profile.Calls(Stage::kSegmentation), 0);  // no occlusion state
+    } else {
+      EXPECT_EQ(profile.Calls(Stage::kHogDepth), profile.Calls(Stage::kHogColor));
+      EXPECT_GT(profile.Calls(Stage::kSegmentation), 0);  // the demo's hidden stretch
+      EXPECT_GT(profile.Calls(Stage::kDepthModel), 0);
+    }
+    std::printf("%-8s %lld updates: hog colour %lld calls %.1f ms, hog depth %lld calls %.1f ms\n",
+                variant, static_cast<long long>(updates),
+                static_cast<long long>(profile.Calls(Stage::kHogColor)),
+                profile.Nanoseconds(Stage::kHogColor) * 1e-6,
+                static_cast<long long>(profile.Calls(Stage::kHogDepth)),
+                profile.Nanoseconds(Stage::kHogDepth) * 1e-6);
   }
 }
 
