@@ -13,6 +13,10 @@
 // Run `tracker_bench --benchmark_filter=Stages` for the profile alone.
 #include <benchmark/benchmark.h>
 
+extern "C" {
+#include <vl/hog.h>
+}
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -21,9 +25,12 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 #include "tracking/core/stage_profile.h"
 #include "tracking/io/sequence.h"
 #include "tracking/synth/synth_suite.h"
+#include "tracking/trackers/hog_features.h"
 #include "tracking/trackers/track_job.h"
 #include "tracking/trackers/tracker.h"
 
@@ -142,6 +149,63 @@ void BM_TrackerStages(benchmark::State& state, const std::string& name, bool rea
       per_frame(static_cast<double>(update_ns - profile.TotalNanoseconds()));
   state.counters["update_ms"] = per_frame(static_cast<double>(update_ns));
 }
+
+// The HOG cells of one polar gradient field the size of a search region
+// on the real carton (22 x 22 cells of 8 px, the padded map of a 10 x 10
+// template's region): ours (HogFromPolarField) against VLFeat's
+// vl_hog_put_polar_field + vl_hog_extract, which it equals bit for bit.
+struct PolarField {
+  cv::Mat modulus;
+  cv::Mat angle;
+};
+
+const PolarField& BenchField() {
+  static const PolarField field = [] {
+    const Clip& clip = BenchClip();
+    cv::Mat grey;
+    cv::cvtColor(clip.frames[0].color(cv::Rect(200, 150, 176, 176)), grey, cv::COLOR_BGR2GRAY);
+    cv::Mat gx, gy;
+    grey.convertTo(grey, CV_32F, 1.0 / 255.0);
+    cv::Sobel(grey, gx, CV_32F, 1, 0);
+    cv::Sobel(grey, gy, CV_32F, 0, 1);
+    PolarField f;
+    cv::cartToPolar(gx, gy, f.modulus, f.angle, false);
+    return f;
+  }();
+  return field;
+}
+
+void BM_HogCells(benchmark::State& state) {
+  const PolarField& f = BenchField();
+  HogFeatures out;
+  out.cells_x = f.modulus.cols / 8;
+  out.cells_y = f.modulus.rows / 8;
+  out.dims = kHogCellDims;
+  out.data.assign(static_cast<size_t>(out.cells_x) * out.cells_y * out.dims, 0.0f);
+  for (auto _ : state) {
+    HogFromPolarField(f.modulus, f.angle, 8, 0, &out);
+    benchmark::DoNotOptimize(out.data.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_HogCells)->Unit(benchmark::kMicrosecond);
+
+void BM_HogCellsVlFeat(benchmark::State& state) {
+  const PolarField& f = BenchField();
+  std::vector<float> out(static_cast<size_t>(f.modulus.cols / 8) * (f.modulus.rows / 8) *
+                         kHogCellDims);
+  for (auto _ : state) {
+    VlHog* hog = vl_hog_new(VlHogVariantUoctti, 9, VL_FALSE);
+    vl_hog_put_polar_field(hog, f.modulus.ptr<float>(), f.angle.ptr<float>(), VL_TRUE,
+                           static_cast<vl_size>(f.modulus.cols),
+                           static_cast<vl_size>(f.modulus.rows), 8);
+    vl_hog_extract(hog, out.data());
+    vl_hog_delete(hog);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_HogCellsVlFeat)->Unit(benchmark::kMicrosecond);
 
 // One row per name of the registry, so that new trackers appear by
 // themselves.

@@ -20,7 +20,6 @@ target_link_libraries(rgbd_tracking_trackers
   PRIVATE
     opencv_tracking
     opencv_video
-    rgbd::vlfeat
     rgbd::liblinear
     nlohmann_json::nlohmann_json
 )

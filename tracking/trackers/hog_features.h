@@ -71,6 +71,22 @@ struct HogFeatures {
   HogFeatures Crop(int cx, int cy, int w, int h) const;
 };
 
+// UoCTTI HOG cells (kHogCellDims values) of a polar gradient field into
+// the cells of `out` (cells_x * cell_size by cells_y * cell_size pixels,
+// already sized), from value `dim_offset` of each cell on. `modulus` and
+// `angle` are continuous CV_32FC1; the angle is in radians in [0, 2 pi),
+// clockwise with y down. The same cells as VLFeat's vl_hog_put_polar_field
+// (directed, nearest orientation, bilinear in space) followed by
+// vl_hog_extract, bit for bit (the same operations in the same order, a
+// test compares the two), about three times faster: the spatial weights
+// are per row and column instead of per pixel, there are no bounds tests
+// inside the map, and the cells are written in place.
+void HogFromPolarField(const cv::Mat& modulus,
+                       const cv::Mat& angle,
+                       int cell_size,
+                       int dim_offset,
+                       HogFeatures* out);
+
 // HOG of `region` of the frame at its own resolution: region.width /
 // cell_size by region.height / cell_size cells (rounded down). `color` is
 // CV_8UC3 BGR; `depth` is CV_16UC1 millimetres (0 = missing), required when

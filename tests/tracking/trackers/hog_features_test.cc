@@ -8,6 +8,7 @@ extern "C" {
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -261,6 +262,69 @@ TEST(HogFeaturesTest, MatchesVlHogPutImage) {
   }
   EXPECT_GT(total / n, 0.1);
   EXPECT_LT(total_diff / n, 0.005);
+}
+
+// HogFromPolarField is VLFeat's vl_hog_put_polar_field + vl_hog_extract
+// bit for bit: random fields (a fifth of the pixels without gradient,
+// angles on and next to the bin boundaries, at 0 and just under 2 pi), cell
+// sizes 4, 6 and 8, sizes that are and are not multiples of the cell.
+TEST(HogFeaturesTest, PolarFieldCellsAreVlFeatsBitForBit) {
+  cv::RNG rng(11);
+  const double step = CV_PI / 9.0;
+  int compared = 0;
+  for (const cv::Size size : {cv::Size(160, 120), cv::Size(37, 29), cv::Size(8, 8),
+                              cv::Size(96, 200)}) {
+    for (const int cell : {4, 6, 8}) {
+      cv::Mat modulus(size, CV_32FC1);
+      cv::Mat angle(size, CV_32FC1);
+      for (int y = 0; y < size.height; ++y) {
+        for (int x = 0; x < size.width; ++x) {
+          const int kind = rng.uniform(0, 10);
+          modulus.at<float>(y, x) = kind < 2 ? 0.0f : static_cast<float>(rng.uniform(0.0, 2.0));
+          double a = rng.uniform(0.0, 2.0 * CV_PI);
+          if (kind == 2) a = step * rng.uniform(0, 18);                   // on a boundary
+          if (kind == 3) a = std::nextafter(static_cast<float>(step * rng.uniform(1, 18)), 0.0f);
+          if (kind == 4) a = std::nextafter(static_cast<float>(2.0 * CV_PI), 0.0f);
+          angle.at<float>(y, x) = static_cast<float>(a);
+        }
+      }
+      VlHog* hog = vl_hog_new(VlHogVariantUoctti, 9, VL_FALSE);
+      vl_hog_put_polar_field(hog, modulus.ptr<float>(), angle.ptr<float>(), VL_TRUE,
+                             static_cast<vl_size>(size.width), static_cast<vl_size>(size.height),
+                             static_cast<vl_size>(cell));
+      const int hw = static_cast<int>(vl_hog_get_width(hog));
+      const int hh = static_cast<int>(vl_hog_get_height(hog));
+      std::vector<float> reference(static_cast<size_t>(hw) * hh * kHogCellDims);
+      vl_hog_extract(hog, reference.data());
+      vl_hog_delete(hog);
+
+      // Into the second half of two-channel cells, the first left alone.
+      HogFeatures ours;
+      ours.cells_x = hw;
+      ours.cells_y = hh;
+      ours.dims = 2 * kHogCellDims;
+      ours.data.assign(static_cast<size_t>(hw) * hh * ours.dims, -7.0f);
+      HogFromPolarField(modulus, angle, cell, kHogCellDims, &ours);
+      const size_t plane = static_cast<size_t>(hw) * hh;
+      double energy = 0.0;
+      for (int y = 0; y < hh; ++y) {
+        for (int x = 0; x < hw; ++x) {
+          for (int d = 0; d < kHogCellDims; ++d) {
+            const float r = reference[static_cast<size_t>(x + hw * y) + plane * d];
+            const float o = ours.At(y, x, kHogCellDims + d);
+            ASSERT_EQ(std::memcmp(&r, &o, sizeof(float)), 0)
+                << size << " cell " << cell << " at (" << x << ", " << y << ") value " << d
+                << ": " << o << " against VLFeat's " << r;
+            ASSERT_EQ(ours.At(y, x, d), -7.0f);
+            energy += r;
+            ++compared;
+          }
+        }
+      }
+      EXPECT_GT(energy, 0.0) << size << " cell " << cell;
+    }
+  }
+  EXPECT_GT(compared, 20000);
 }
 
 TEST(HogFeaturesTest, OptionsCheck) {
