@@ -23,6 +23,7 @@
 // `xvfb-run -a` (scripts/gui_bench.sh does). Without one it runs on Qt's
 // offscreen platform and the 3D rows say they were skipped.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <QAction>
 #include <QApplication>
@@ -69,6 +70,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// CPU time of the calling thread: what of a stall is its own work, not
+// waiting for a core on a busy machine.
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
 
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -498,17 +507,24 @@ void Bench::MeasureScrub() {
   // The heartbeat: the longest gap between its ticks is the longest time the
   // GUI thread did not get back to its event loop.
   double longest_gap = 0;
+  double longest_gap_cpu = 0;  // the GUI thread's CPU time in that gap
   int gaps_over_16 = 0;
   auto last_beat = Clock::now();
+  double last_cpu = ThreadCpuMs();
   QTimer heartbeat;
   heartbeat.setTimerType(Qt::PreciseTimer);
   heartbeat.setInterval(1);
   QObject::connect(&heartbeat, &QTimer::timeout, [&] {
     const auto now = Clock::now();
     const double gap = std::chrono::duration<double, std::milli>(now - last_beat).count();
-    longest_gap = std::max(longest_gap, gap);
+    const double cpu = ThreadCpuMs();
+    if (gap > longest_gap) {
+      longest_gap = gap;
+      longest_gap_cpu = cpu - last_cpu;
+    }
     if (gap > 16) ++gaps_over_16;
     last_beat = now;
+    last_cpu = cpu;
   });
   // The hand: the slider follows the mouse, whose moves come every
   // mouse_interval_ms; while the GUI thread is busy they are coalesced into
@@ -537,6 +553,7 @@ void Bench::MeasureScrub() {
   slider->setSliderDown(true);  // the press on the handle
   gesture_start = Clock::now();
   last_beat = gesture_start;
+  last_cpu = ThreadCpuMs();
   heartbeat.start();
   mouse.start();
   const bool done = WaitUntil(
@@ -560,7 +577,8 @@ void Bench::MeasureScrub() {
                      " frames a mouse event)",
                  "—", ""});
   table_.Set("scrub slider: longest GUI-thread stall",
-             Row{Fixed(longest_gap) + " ms (" + std::to_string(gaps_over_16) + " gaps > 16 ms)",
+             Row{Fixed(longest_gap) + " ms, the GUI thread on a CPU " + Fixed(longest_gap_cpu) +
+                     " ms of it (" + std::to_string(gaps_over_16) + " gaps > 16 ms)",
                  "≤ 16 ms (never blocks)", longest_gap <= 16 ? "met" : "MISSED"});
 }
 
@@ -622,7 +640,9 @@ void Bench::MeasureProposals() {
   if (no_box > 0) row.figure += "; " + std::to_string(no_box) + " proposal(s) without a box";
   table_.Set("next frame (F) with RGBDOcc proposal", row);
   handled_ms_.clear();
-  table_.Set("Enter (accept proposal)", LatencyRow(Summarize(accept), 16));
+  // No goal of its own: the goals are the next frame's (16 ms, 33 ms with a
+  // proposal), and Enter does not move the frame.
+  table_.Set("Enter (accept proposal)", Row{Describe(Summarize(accept)), "—", ""});
   table_.Set("Enter + F to next proposal painted",
              Row{Describe(Summarize(cycle)) + " (machine time of both keys)", "—", ""});
 }

@@ -91,9 +91,15 @@ void FrameView::RebuildImage() {
     return;
   }
   const cv::Mat& color = frame_->color;
-  cv::Mat depth_bgr = frame_->depth.empty()
-                          ? cv::Mat(color.size(), CV_8UC3, cv::Scalar::all(0))
-                          : tracking::ColorizeDepth(frame_->depth, depth_range_);
+  // Colourised only when shown: it was a fifth of the GUI thread's work per
+  // frame in colour mode (bench/gui_latency_bench.cc).
+  const bool depth_shown =
+      mode_ == Mode::kDepth || mode_ == Mode::kBlend || (mode_ == Mode::kSideBySide && !compare_);
+  cv::Mat depth_bgr;
+  if (depth_shown) {
+    depth_bgr = frame_->depth.empty() ? cv::Mat(color.size(), CV_8UC3, cv::Scalar::all(0))
+                                      : tracking::ColorizeDepth(frame_->depth, depth_range_);
+  }
   cv::Mat shown;
   switch (mode_) {
     case Mode::kColor:

@@ -184,7 +184,21 @@ void MainWindow::BuildNavigationBar() {
   layout->addWidget(annotation_label_);
   centralWidget()->layout()->addWidget(bar);
 
-  connect(slider_, &QSlider::valueChanged, controller_, &SequenceController::SetIndex);
+  // A drag asks for frames faster than they decode: those not decoded yet
+  // are read off the GUI thread, and the drag never waits for them.
+  connect(slider_, &QSlider::valueChanged, controller_, [this](int value) {
+    if (slider_->isSliderDown()) {
+      controller_->Seek(value);
+    } else {
+      controller_->SetIndex(value);
+    }
+  });
+  // Where the hand left it, unless a frame it asked for is still on its way.
+  connect(slider_, &QSlider::sliderReleased, this, [this] {
+    if (controller_->seeking()) return;
+    const QSignalBlocker block(slider_);
+    slider_->setValue(controller_->index());
+  });
   connect(play, &QToolButton::toggled, controller_, &SequenceController::SetPlaying);
   connect(controller_, &SequenceController::playingChanged, play, [play](bool playing) {
     play->setChecked(playing);
@@ -663,7 +677,9 @@ void MainWindow::OnOpened() {
 }
 
 void MainWindow::OnFrameChanged(int index) {
-  {
+  // While a drag holds the slider, or its frame is on its way, the slider
+  // stays where the hand put it.
+  if (!slider_->isSliderDown() && !controller_->seeking()) {
     const QSignalBlocker block(slider_);
     slider_->setValue(index);
   }

@@ -2,6 +2,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QThread>
 #include <QTimer>
 #include <memory>
 
@@ -33,9 +34,20 @@ class SequenceController : public QObject {
   // The current frame, or null when it could not be read.
   std::shared_ptr<const tracking::RgbdFrame> frame() const { return frame_; }
   bool playing() const { return timer_.isActive(); }
+  // True while a Seek is still on its way to the frame asked for last.
+  bool seeking() const { return seek_target_ >= 0; }
 
  public slots:
+  // Shows frame `index` now, decoding it here when the cache does not have
+  // it; a Seek still on its way is dropped.
   void SetIndex(int index);
+  // For a slider drag, which asks for frames faster than they decode: a frame
+  // in the cache is shown at once (as SetIndex); another is read on a worker
+  // thread while the current one stays, and shown when ready. Seeks made
+  // while it reads are coalesced into the latest, which is read next (the
+  // frame just read is shown meanwhile), so the GUI thread never waits for a
+  // decode. frameChanged() comes as each frame is shown.
+  void Seek(int index);
   void Step(int delta);
   void SetPlaying(bool playing);
   void TogglePlaying() { SetPlaying(!playing()); }
@@ -50,13 +62,23 @@ class SequenceController : public QObject {
   void playingChanged(bool playing);
 
  private:
+  // SetIndex without dropping a Seek.
+  void ShowIndex(int index);
   void LoadCurrent();
+  void StartSeek(int index);
+  void OnSeekFinished();
+  // Waits for a seek's worker (before its sequence goes) and drops the seek.
+  void StopSeek();
 
   std::unique_ptr<tracking::Sequence> sequence_;
   QString directory_;
   int index_ = 0;
   std::shared_ptr<const tracking::RgbdFrame> frame_;
   QTimer timer_;
+  QThread* seek_thread_ = nullptr;  // reading seek_loaded_ into the cache
+  int seek_loaded_ = -1;
+  int seek_target_ = -1;      // the frame the last Seek asked for; -1: none
+  unsigned seek_generation_ = 0;  // a stopped seek's late finish is ignored
 };
 
 }  // namespace rgbd::ui

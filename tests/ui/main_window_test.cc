@@ -57,6 +57,28 @@ TEST_F(MainWindowTest, OpensASequenceAndStepsWithCvatKeys) {
   EXPECT_TRUE(window.recentSequences().contains(QString::fromStdString(seq.string())));
 }
 
+// A drag of the slider never waits for a decode (SequenceController::Seek):
+// the frame comes when read, and the handle stays where the hand put it.
+TEST_F(MainWindowTest, DraggingTheSliderShowsTheFrameWithoutPullingTheHandleBack) {
+  const auto long_seq = test::WriteTinyPtbSequence(dir.path(), "long", 200);
+  ASSERT_TRUE(window.OpenSequence(QString::fromStdString(long_seq.string())));
+  auto* slider = window.findChild<QSlider*>("frameSlider");
+  ASSERT_NE(slider, nullptr);
+  slider->setSliderDown(true);  // as a press on the handle does
+  slider->setSliderPosition(120);
+  slider->setSliderPosition(150);
+  QTRY_COMPARE_WITH_TIMEOUT(window.controller()->index(), 150, 5000);
+  EXPECT_EQ(slider->sliderPosition(), 150);
+  slider->setSliderDown(false);
+  EXPECT_EQ(slider->value(), 150);
+  // Not dragged, a new value is shown at once.
+  slider->setValue(190);
+  EXPECT_EQ(window.controller()->index(), 190);
+  QTest::keyClick(&window, Qt::Key_F);
+  EXPECT_EQ(window.controller()->index(), 191);
+  EXPECT_EQ(slider->value(), 191);
+}
+
 // Tracker ▸ Proposing Tracker: CSRT on a first run (the fewest corrections
 // on the tune split), one checked entry per tracker, and the choice is
 // remembered for the next window.

@@ -1,5 +1,13 @@
 #include "tracking/io/frame_cache.h"
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
+#include <algorithm>
+#include <cerrno>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -186,6 +194,16 @@ void FrameCache::Evict(int index) {
 }
 
 void FrameCache::PrefetchLoop() {
+#ifdef __linux__
+  if (options_.prefetch_nice > 0) {
+    // Linux's nice value is per thread; raising it needs no privilege. A
+    // failure leaves the thread as it was, which is only slower for others.
+    const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+    errno = 0;
+    const int current = getpriority(PRIO_PROCESS, tid);
+    if (errno == 0) setpriority(PRIO_PROCESS, tid, std::min(19, current + options_.prefetch_nice));
+  }
+#endif
   std::unique_lock<std::mutex> lock(mutex_);
   // Prefetching starts with the first Get (generation 1), which may come
   // before this thread runs: until then, nobody looks.

@@ -27,10 +27,15 @@ struct FrameCacheOptions {
   // of 30 fps playback) with time to spare.
   bool prefetch = true;
   int prefetch_threads = 2;
+  // Added to the prefetch threads' nice value (Linux; 0 elsewhere) so that
+  // reading ahead takes the CPU only when the thread that waits for frames
+  // does not need it: the annotator's GUI thread, which stalled on a busy
+  // machine while both prefetchers decoded (bench/gui_latency_bench.cc).
+  int prefetch_nice = 0;
 
   bool Check() const {
     return budget_bytes > 0 && prefetch_ahead >= 0 && prefetch_behind >= 0 &&
-           prefetch_threads >= 1;
+           prefetch_threads >= 1 && prefetch_nice >= 0 && prefetch_nice <= 19;
   }
 };
 

@@ -13,6 +13,12 @@
 
 #include <gtest/gtest.h>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include "tracking/core/data_error.h"
 
 namespace rgbd::tracking {
@@ -261,6 +267,40 @@ TEST(FrameCacheTest, PrefetchThreadsLoadFramesSideBySide) {
   none.prefetch_threads = 0;
   EXPECT_FALSE(none.Check());
 }
+
+#ifdef __linux__
+// The prefetch threads run niced by prefetch_nice (the nice value is per
+// thread on Linux), and still prefetch.
+TEST(FrameCacheTest, PrefetchThreadsRunAtTheLowerPriorityAskedFor) {
+  const int own = getpriority(PRIO_PROCESS, 0);
+  for (int nice : {0, 7}) {
+    std::mutex mutex;
+    std::vector<int> seen;
+    const FrameCache::Loader load = [&](int index) {
+      if (index > 0) {
+        const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+        std::lock_guard<std::mutex> lock(mutex);
+        seen.push_back(getpriority(PRIO_PROCESS, tid));
+      }
+      return MakeFrame(index);
+    };
+    FrameCacheOptions options = Options(20, 3, 0);
+    options.prefetch_nice = nice;
+    FrameCache cache(100, load, options);
+    cache.Get(0);
+    ASSERT_TRUE(Eventually([&] { return cache.Contains(1) && cache.Contains(2) && cache.Contains(3); }));
+    std::lock_guard<std::mutex> lock(mutex);
+    ASSERT_FALSE(seen.empty());
+    for (int value : seen) EXPECT_EQ(value, std::min(19, own + nice)) << "prefetch_nice " << nice;
+    EXPECT_EQ(getpriority(PRIO_PROCESS, 0), own) << "the caller's thread is left alone";
+  }
+  for (int bad : {-1, 20}) {
+    FrameCacheOptions options;
+    options.prefetch_nice = bad;
+    EXPECT_FALSE(options.Check()) << bad;
+  }
+}
+#endif
 
 TEST(FrameCacheTest, ScrubbingBackPrefetchesBehind) {
   CountingLoader loader;
