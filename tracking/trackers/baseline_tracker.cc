@@ -37,6 +37,9 @@ cv::Mat Grey(const cv::Mat& color) {
   return grey;
 }
 
+// A depth within this many of the occluder's sigmas is the occluder's.
+constexpr double kOccluderSigmas = 2.5;
+
 }  // namespace
 
 bool BaselineOptions::Check() const {
@@ -49,7 +52,8 @@ bool BaselineOptions::Check() const {
   return alpha >= 0.0 && search_factor >= 1.0 && unit(velocity_rate) && speed_search_margin >= 0.0 &&
          unit(min_valid_depth) && unit(min_flow_confidence) &&
          unit(update_min_confidence) && unit(follow_depth_min_confidence) && depth_velocity_gain >= 0.0 &&
-         depth_velocity_gain <= 1.0 && unit(depth_velocity_decay) && update_interval >= 1 && unit(occlusion_enter) &&
+         depth_velocity_gain <= 1.0 && unit(depth_velocity_decay) && update_interval >= 1 &&
+         unit(update_anchor_min_confidence) && unit(occlusion_enter) &&
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
          min_agreement_share > 0.0 && min_agreement_share <= 1.0 &&
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
@@ -114,6 +118,7 @@ void BaselineTracker::Init(const RgbdFrame& frame, const Box& box) {
   detector_options.hog.use_depth = options_.use_depth_features && HasDepth(frame) && !sparse_depth_;
   detector_ = SvmDetector(detector_options);
   detector_.Train(frame, clipped);
+  anchor_ = detector_.ModelCopy();
   depth_velocity_mm_ = 0.0;
   updates_ = 0;
   initialised_ = true;
@@ -221,6 +226,7 @@ bool BaselineTracker::Correct(const RgbdFrame& frame, const MaybeBox& box) {
     const MaybeBox inside = ClipToImage(box_, width_, height_);
     if (inside && inside->w >= 4 && inside->h >= 4) detector_.Update(frame, *inside);
   }
+  anchor_ = detector_.ModelCopy();
   StartFrom(frame, target);
   return true;
 }
@@ -315,7 +321,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     state_.detector_confidence = 0.0;
     if (occlusion) {
       EnterOcclusion(frame, predicted);
-      return TrackResult{std::nullopt, 0.0};
+      return WhileOccluded(frame);
     }
     box_ = predicted;
     depth_velocity_mm_ *= options_.depth_velocity_decay;
@@ -356,7 +362,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     if (std::max(state_.occlusion_likelihood, at_last) > options_.occlusion_enter) {
       state_.occlusion_likelihood = std::max(state_.occlusion_likelihood, at_last);
       EnterOcclusion(frame, at_last > state_.occlusion_likelihood ? box_ : chosen);
-      return TrackResult{std::nullopt, 0.0};
+      return WhileOccluded(frame);
     }
   }
   const double r = options_.velocity_rate;
@@ -424,7 +430,12 @@ void BaselineTracker::UpdateModels(const RgbdFrame& frame, const DepthGaussian& 
   if (++updates_ % options_.update_interval != 0) return;
   if (state_.occlusion_likelihood > 0.5 * options_.occlusion_enter) return;
   const MaybeBox inside = ClipToImage(box_, width_, height_);
-  if (inside && inside->w >= 4 && inside->h >= 4) detector_.Update(frame, *inside);
+  if (!inside || inside->w < 4 || inside->h < 4) return;
+  if (options_.update_anchor_min_confidence > 0.0 &&
+      anchor_.Confidence(anchor_.Score(frame, *inside)) < options_.update_anchor_min_confidence) {
+    return;
+  }
+  detector_.Update(frame, *inside);
 }
 
 bool BaselineTracker::DepthReadable(const RgbdFrame& frame, const Box& box) const {
@@ -434,7 +445,7 @@ bool BaselineTracker::DepthReadable(const RgbdFrame& frame, const Box& box) cons
 
 bool BaselineTracker::IsOccluderDepth(double depth_mm) const {
   const DepthGaussian& o = state_.occluder;
-  return std::abs(depth_mm - o.mean_mm) < 2.5 * o.sigma_mm;
+  return std::abs(depth_mm - o.mean_mm) < kOccluderSigmas * o.sigma_mm;
 }
 
 void BaselineTracker::EnterOcclusion(const RgbdFrame& frame, const Box& box) {
@@ -568,12 +579,7 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   }
   if (!recovered) {
     state_.detector_confidence = 0.0;
-    if (options_.report_visible_part && depth && state_.target.IsValid()) {
-      // A low confidence: depth alone found it, the detector did not.
-      constexpr double kVisiblePartConfidence = 0.1;
-      if (const MaybeBox part = VisiblePart(frame)) return Output(*part, kVisiblePartConfidence);
-    }
-    return TrackResult{std::nullopt, 0.0};
+    return WhileOccluded(frame);
   }
   state_.occluded = false;
   state_.occluder = DepthGaussian{};
@@ -604,7 +610,10 @@ RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
   }
   double visible = c.box.Area();
   if (HasDepth(frame) && state_.target.IsValid()) {
-    *own = FitTargetDepth(frame.depth, c.box, options_.depth);
+    *own = options_.recover_depth_past_occluder && state_.occluder.IsValid()
+               ? FitTargetDepthPast(frame.depth, c.box, state_.occluder, kOccluderSigmas,
+                                    options_.depth)
+               : FitTargetDepth(frame.depth, c.box, options_.depth);
     e.depth_valid = own->IsValid();
     if (e.depth_valid) {
       const DepthGaussian& t = state_.target;
@@ -637,6 +646,15 @@ bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvi
     return true;
   }
   return e.occluder_overlap <= options.recover_max_occluder_overlap;
+}
+
+TrackResult BaselineTracker::WhileOccluded(const RgbdFrame& frame) const {
+  if (options_.report_visible_part && HasDepth(frame) && state_.target.IsValid()) {
+    // A low confidence: depth alone found it, the detector did not.
+    constexpr double kVisiblePartConfidence = 0.1;
+    if (const MaybeBox part = VisiblePart(frame)) return Output(*part, kVisiblePartConfidence);
+  }
+  return TrackResult{std::nullopt, 0.0};
 }
 
 MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {

@@ -82,6 +82,16 @@ struct BaselineOptions {
   // such frames (its hard negative mining is the costliest step).
   double update_min_confidence = 0.55;
   int update_interval = 3;
+  // The SVM learns only a box that the model as Init (or the last Correct)
+  // left it, the anchor, still gives at least this c_d: a box that drifted
+  // onto something else would otherwise teach the model that (the trace of
+  // the tune split's odd seeds: on 47 % of its frames with a box on
+  // something else c_d was >= 0.8). 0: off. Chosen on the tune split with
+  // recover_depth_past_occluder (session 12; the gains are in that
+  // option's comment); 0.2 and 0.5 alone scored 67.8 and 69.4 on the odd
+  // seeds, 0.3 alone 69.8 and 69.0 on the odd and even seeds (69.1, 68.85
+  // off).
+  double update_anchor_min_confidence = 0.3;
   // The target's depth Gaussian follows the chosen box at a lower c_d than
   // the other models: a target walking towards the camera under an unsure
   // detector must not become its own occluder.
@@ -127,6 +137,19 @@ struct BaselineOptions {
   // gave 69.1 % on the odd seeds and 68.8 on the even (66.5 and 68.3 off;
   // 0.35, the whole depth test, 67.9 and 68.3).
   double recover_overlap_waiver_depth_change = 0.1;
+  // A candidate's own depth (its recovery evidence) is fitted without the
+  // pixels at the occluder's depth: a target coming out from behind the
+  // occluder has the occluder in its box, and the occluder, nearer, was
+  // the box's dominant nearest mode, so that the candidate looked like the
+  // occluder and was refused (the trace of the tune split's odd seeds:
+  // 4.5 % of its frames had a right candidate refused, mostly so). With
+  // update_anchor_min_confidence 0.3, chosen together on the tune split:
+  // 70.3 % on the odd seeds and 69.0 on the even against 69.1 and 68.85
+  // (alone 69.6 and 68.8), confirmed on a third tune-side set never used
+  // before, seeds 201-300, 66.6 against 64.9. With the frame that enters
+  // the occlusion state reporting the visible part too (session 13): 70.7,
+  // 69.3 and 67.0 on the three.
+  bool recover_depth_past_occluder = true;
   double recover_min_confidence = 0.45;
   // When the best candidate's c_d is below redetect_confidence the detector
   // also searches the wider region of the occlusion state around the box.
@@ -296,6 +319,9 @@ class BaselineTracker : public Tracker {
   // While occluded: the box around what is visible of the target near
   // box_ (see report_visible_part), none when too little is.
   MaybeBox VisiblePart(const RgbdFrame& frame) const;
+  // The result of a frame in the occlusion state, the one that enters it
+  // included: the visible part (report_visible_part), or none.
+  TrackResult WhileOccluded(const RgbdFrame& frame) const;
   // Takes box_ and the target's depth as the reference of scale_from_depth.
   void SetReference();
   // The box to report for the tracked `box` (see tighten_output).
@@ -304,6 +330,7 @@ class BaselineTracker : public Tracker {
   BaselineOptions options_;
   std::string name_;
   SvmDetector detector_;
+  SvmDetector anchor_;  // detector_'s model as Init / Correct left it
   BaselineState state_;
   Box box_;                  // the target's box (the models' reference)
   double target_area_ = 0.0; // area before the occlusion

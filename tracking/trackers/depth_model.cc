@@ -311,6 +311,23 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
   return FitDominantNearest(Sample(depth, grid), CountPixels(grid), options);
 }
 
+DepthGaussian FitTargetDepthPast(const cv::Mat& depth,
+                                 const Box& box,
+                                 const DepthGaussian& occluder,
+                                 double occluder_sigmas,
+                                 const DepthModelOptions& options) {
+  if (!options.Check()) throw std::invalid_argument("FitTargetDepthPast: invalid options");
+  const BoxGrid grid(depth, box, options.max_samples);
+  std::vector<float> depths = Sample(depth, grid);
+  if (occluder.IsValid()) {
+    const double reach = occluder_sigmas * occluder.sigma_mm;
+    depths.erase(std::remove_if(depths.begin(), depths.end(),
+                                [&](float d) { return std::abs(d - occluder.mean_mm) < reach; }),
+                 depths.end());
+  }
+  return FitDominantNearest(depths, CountPixels(grid), options);
+}
+
 DepthGaussian FitVisibleTargetDepth(const cv::Mat& depth,
                                     const Box& box,
                                     const DepthModelOptions& options,

@@ -85,6 +85,16 @@ DepthGaussian FitTargetDepth(const cv::Mat& depth,
                              const Box& box,
                              const DepthModelOptions& options = {});
 
+// FitTargetDepth past an occluder: the pixels within `occluder_sigmas` of
+// `occluder`'s mean left out (a target partly behind it: the occluder is
+// then the box's nearest dominant mode). The weight stays a share of the
+// whole box. As FitTargetDepth when `occluder` is invalid.
+DepthGaussian FitTargetDepthPast(const cv::Mat& depth,
+                                 const Box& box,
+                                 const DepthGaussian& occluder,
+                                 double occluder_sigmas,
+                                 const DepthModelOptions& options = {});
+
 // The target's Gaussian for a box that is the minimal box around the
 // visible target (a box a person drew): the nearest surface (depth modes
 // less than 300 mm apart, spanning at most 700 mm: a person's torso and

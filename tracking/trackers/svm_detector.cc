@@ -103,6 +103,19 @@ SvmDetector& SvmDetector::operator=(const SvmDetector&) = default;
 SvmDetector::SvmDetector(SvmDetector&&) noexcept = default;
 SvmDetector& SvmDetector::operator=(SvmDetector&&) noexcept = default;
 
+SvmDetector SvmDetector::ModelCopy() const {
+  SvmDetector copy(options_);
+  copy.template_x_ = template_x_;
+  copy.template_y_ = template_y_;
+  copy.initial_box_ = initial_box_;
+  copy.initial_downscale_ = initial_downscale_;
+  copy.box_ = box_;
+  copy.weights_ = weights_;
+  copy.bias_ = bias_;
+  copy.stats_ = stats_;
+  return copy;
+}
+
 double SvmDetector::Confidence(double score) const {
   return 1.0 / (1.0 + std::exp(-options_.confidence_slope *
                                (score - options_.confidence_offset)));

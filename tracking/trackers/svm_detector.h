@@ -126,6 +126,12 @@ class SvmDetector {
   // negative lies inside the margin (otherwise the optimum is unchanged).
   void Update(const RgbdFrame& frame, const Box& box);
 
+  // The model alone (template, weights, bias) without the sample pools:
+  // it detects and scores as this one does now, at a fraction of the
+  // memory (the pools and liblinear's copy of them are megabytes), e.g. to
+  // keep a model as it was. It is not meant to be updated.
+  SvmDetector ModelCopy() const;
+
   // c_d of an SVM score (see SvmDetectorOptions::confidence_slope).
   double Confidence(double score) const;
 

@@ -274,8 +274,9 @@ TEST(BaselineTrackerTest, TargetWithoutDepthFallsBackOnColour) {
 
 // A bar slides in front of the left 60 % of a square and stays: the
 // occlusion state is entered, and the box reported is the square's visible
-// strip (the ground truth's convention), not none. Without
-// report_visible_part nothing is reported while the strip is in view.
+// strip (the ground truth's convention), not none, on the frame that
+// enters the state as on the others. Without report_visible_part only the
+// frames that recover the strip have a box.
 TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
   const test::SquareScene scene;
   const Box square{136, 96, test::SquareScene::kSide, test::SquareScene::kSide};
@@ -314,11 +315,16 @@ TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
     }
     std::printf("report_visible_part %d: occluded %d, box %d, overlap >= 0.5 %d of %d frames\n",
                 report, occluded, boxes, good, frames);
-    EXPECT_GE(occluded, frames * 8 / 10) << report;
+    // The occlusion state is entered (the detector, unsure of the strip,
+    // and O_i high); the strip, at the target's depth past the bar, passes
+    // the recovery test, and so on: about every other frame.
+    EXPECT_GE(occluded, frames / 3) << report;
     if (report) {
       EXPECT_GE(good, frames * 8 / 10);
     } else {
-      EXPECT_LE(boxes, frames / 10);
+      // Only the recovered frames have a box, and it is the strip.
+      EXPECT_LT(boxes, frames * 8 / 10);
+      EXPECT_EQ(good, boxes);
     }
   }
 }

@@ -71,6 +71,31 @@ TEST(DepthModelTest, TheTargetIsTheNearestDominantMode) {
   EXPECT_FALSE(FitTargetDepth(Flat(0), Box{100, 60, 100, 100}).IsValid());
 }
 
+// A target coming out from behind an occluder: the occluder, nearer and
+// dominant, is FitTargetDepth's choice; past the occluder the target's own
+// depth is found, its weight a share of the whole box.
+TEST(DepthModelTest, FitPastTheOccluderFindsTheTargetBehindIt) {
+  cv::Mat depth = Flat(4500);
+  depth(cv::Rect(100, 60, 100, 100)).setTo(2500);  // the target
+  depth(cv::Rect(100, 60, 55, 100)).setTo(1200);   // the occluder over its left half
+  AddNoise(depth, 10.0, 5);
+  const Box box{100, 60, 100, 100};
+  EXPECT_NEAR(FitTargetDepth(depth, box).mean_mm, 1200.0, 15.0);
+  DepthGaussian occluder;
+  occluder.mean_mm = 1200.0;
+  occluder.sigma_mm = 25.0;
+  occluder.weight = 0.55;
+  const DepthGaussian past = FitTargetDepthPast(depth, box, occluder, 2.5);
+  ASSERT_TRUE(past.IsValid());
+  EXPECT_NEAR(past.mean_mm, 2500.0, 15.0);
+  EXPECT_NEAR(past.weight, 0.45, 0.03);
+  // Without an occluder model it is FitTargetDepth.
+  const DepthGaussian plain = FitTargetDepthPast(depth, box, DepthGaussian{}, 2.5);
+  EXPECT_EQ(plain.mean_mm, FitTargetDepth(depth, box).mean_mm);
+  // All of the box at the occluder's depth: nothing past it.
+  EXPECT_FALSE(FitTargetDepthPast(Flat(1200), box, occluder, 2.5).IsValid());
+}
+
 TEST(DepthModelTest, OcclusionLikelihoodRisesAsAnOccluderEnters) {
   const Box box{100, 60, 80, 100};
   cv::Mat scene = Flat(4000);

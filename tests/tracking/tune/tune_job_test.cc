@@ -71,7 +71,7 @@ TEST_F(TuneJobTest, WritesParamsAndLogTheSameWithOneAndTwoThreads) {
   EXPECT_EQ(loaded.alpha, one->search.best.alpha);
   // best is the start unless a change was accepted, and then scores higher.
   if (one->search.changes.empty()) {
-    EXPECT_EQ(loaded.alpha, 0.5);
+    EXPECT_EQ(loaded.alpha, BaselineVariant("rgbdocc").alpha);
   } else {
     EXPECT_GT(one->search.best_score.success, one->search.start_score.success);
   }
