@@ -79,12 +79,29 @@ const Clip& RealClip() {
   return clip;
 }
 
-void RunUpdates(benchmark::State& state, const std::string& name, const Clip& clip) {
+// Update() on every frame of the clip, again and again. With `profile`,
+// each Update runs with it installed and its time is added to *update_ns.
+void RunUpdates(benchmark::State& state,
+                const std::string& name,
+                const Clip& clip,
+                StageProfile* profile = nullptr,
+                int64_t* update_ns = nullptr) {
   std::unique_ptr<Tracker> tracker = CreateTracker(name);
   tracker->Init(clip.frames[0], clip.init);
   size_t i = 1;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(tracker->Update(clip.frames[i]));
+    if (profile) {
+      const auto start = std::chrono::steady_clock::now();
+      {
+        const StageProfile::Installed installed(profile);
+        benchmark::DoNotOptimize(tracker->Update(clip.frames[i]));
+      }
+      *update_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::steady_clock::now() - start)
+                        .count();
+    } else {
+      benchmark::DoNotOptimize(tracker->Update(clip.frames[i]));
+    }
     if (++i == clip.frames.size()) {
       // Start again from the first frame, untimed like in a run.
       state.PauseTiming();
@@ -104,32 +121,11 @@ void BM_TrackerUpdateReal(benchmark::State& state, const std::string& name) {
   RunUpdates(state, name, RealClip());
 }
 
-// Every Update of the clip, again and again, with the stage profile
-// installed; the counters are per frame.
+// The stage profile of the clip's updates; the counters are per frame.
 void BM_TrackerStages(benchmark::State& state, const std::string& name, bool real) {
-  const Clip& clip = real ? RealClip() : BenchClip();
-  std::unique_ptr<Tracker> tracker = CreateTracker(name);
-  tracker->Init(clip.frames[0], clip.init);
   StageProfile profile;
   int64_t update_ns = 0;
-  size_t i = 1;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    {
-      const StageProfile::Installed installed(&profile);
-      benchmark::DoNotOptimize(tracker->Update(clip.frames[i]));
-    }
-    update_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
-                     std::chrono::steady_clock::now() - start)
-                     .count();
-    if (++i == clip.frames.size()) {
-      state.PauseTiming();
-      tracker->Init(clip.frames[0], clip.init);
-      i = 1;
-      state.ResumeTiming();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  RunUpdates(state, name, real ? RealClip() : BenchClip(), &profile, &update_ns);
   const auto per_frame = [](double ns) {
     return benchmark::Counter(ns * 1e-6, benchmark::Counter::kAvgIterations);
   };
