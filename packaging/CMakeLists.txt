@@ -26,7 +26,7 @@ install(FILES ${cli_docs_dir}/completion/rgbdtrack
 # so that their links between each other work where they are installed.
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/guide.md ${PROJECT_SOURCE_DIR}/docs/annotator.jpg
-              ${PROJECT_SOURCE_DIR}/docs/success_test.png
+              ${PROJECT_SOURCE_DIR}/docs/success_test.png ${PROJECT_SOURCE_DIR}/docs/real_carton.jpg
         DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 if(RGBD_BUILD_GUI)

@@ -43,6 +43,11 @@ staged)
     link=${link#](}
     need_file "$prefix/share/doc/rgbdtrack/${link%)}"
   done < <(grep -o '](docs/[^)#]*)' "$prefix/share/doc/rgbdtrack/README.md" | sort -u)
+  # And the guide's pictures, beside it.
+  while read -r link; do
+    link=${link#](}
+    need_file "$prefix/share/doc/rgbdtrack/docs/${link%)}"
+  done < <(grep -o '](\([A-Za-z0-9_-]*\.\(jpg\|png\)\))' "$prefix/share/doc/rgbdtrack/docs/guide.md" | sort -u)
   completion=$prefix/share/bash-completion/completions/rgbdtrack
   need_file "$completion"
   if $gui; then
