@@ -146,9 +146,9 @@ void BM_TrackerStages(benchmark::State& state, const std::string& name, bool rea
   state.counters["update_ms"] = per_frame(static_cast<double>(update_ns));
 }
 
-// The HOG cells of one polar gradient field the size of a search region
-// on the real carton (22 x 22 cells of 8 px, the padded map of a 10 x 10
-// template's region): ours (HogFromPolarField) against VLFeat's
+// The HOG cells of one polar gradient field (Sobel of a 176 x 176 crop of
+// the demo's first frame) the size of a search region on the real carton
+// (22 x 22 cells of 8 px, the padded map of a 10 x 10 template's region): ours (HogFromPolarField) against VLFeat's
 // vl_hog_put_polar_field + vl_hog_extract, which it equals bit for bit.
 struct PolarField {
   cv::Mat modulus;

@@ -610,7 +610,8 @@ RecoveryEvidence BaselineTracker::Evidence(const RgbdFrame& frame,
   }
   double visible = c.box.Area();
   if (HasDepth(frame) && state_.target.IsValid()) {
-    *own = options_.recover_depth_past_occluder && state_.occluder.IsValid()
+    // FitTargetDepthPast is FitTargetDepth when there is no occluder model.
+    *own = options_.recover_depth_past_occluder
                ? FitTargetDepthPast(frame.depth, c.box, state_.occluder, kOccluderSigmas,
                                     options_.depth)
                : FitTargetDepth(frame.depth, c.box, options_.depth);

@@ -78,9 +78,10 @@ struct HogFeatures {
 // clockwise with y down. The same cells as VLFeat's vl_hog_put_polar_field
 // (directed, nearest orientation, bilinear in space) followed by
 // vl_hog_extract, bit for bit (the same operations in the same order, a
-// test compares the two), about three times faster: the spatial weights
-// are per row and column instead of per pixel, there are no bounds tests
-// inside the map, and the cells are written in place.
+// test compares the two), 1.4-1.7x faster (BM_HogCells against
+// BM_HogCellsVlFeat in tracker_bench): the spatial weights are per row and
+// column instead of per pixel, there are no bounds tests inside the map,
+// and the cells are written in place.
 void HogFromPolarField(const cv::Mat& modulus,
                        const cv::Mat& angle,
                        int cell_size,
