@@ -30,6 +30,7 @@ struct TrackOptions {
   std::string dataset;
   std::string out;
   std::string params;
+  std::string trace;  // a FILE (--sequence) or TRACEDIR (--dataset); empty: none
   int threads = 1;
   std::string init;     // "x,y,w,h"; empty: the sequence's
   int init_frame = 0;
@@ -123,6 +124,7 @@ int RunSequence(const TrackOptions& options) {
   job.tracker = options.trackers.front();
   job.sequence_dir = options.sequence;
   job.results_file = options.out;
+  job.trace_file = options.trace;
   job.create_tracker = TrackerFactoryFor(options);
   job.start.frame = options.init_frame;
   if (!options.init.empty()) job.start.box = ParseInitOption(options.init);
@@ -144,6 +146,7 @@ int RunDataset(const TrackOptions& options) {
   job.dataset_dir = options.dataset;
   job.trackers = options.trackers;
   job.results_dir = options.out;
+  job.trace_dir = options.trace;
   job.num_threads = options.threads;
   job.create_tracker = TrackerFactoryFor(options);
   ProgressBar bar("track");
@@ -203,6 +206,12 @@ void RegisterTrackCommand(CLI::App& app, Action& action) {
                   "`rgbdtrack tune` writes it): its values override the defaults of the "
                   "baseline variants given (only baseline variants)")
       ->check(CLI::ExistingFile);
+  sub->add_option("--trace",
+                  options->trace,
+                  "Write the tracker's state after every frame as a tab-separated table "
+                  "(the baseline: why each frame has its box or none, O_i, c_d, c_t, the "
+                  "depth models): with --sequence a FILE, with --dataset TRACEDIR, written "
+                  "as TRACEDIR/<tracker>/<seq>.tsv. Trackers without a state write none");
   sub->add_option("--threads",
                   options->threads,
                   "With --dataset: sequences tracked in parallel (0: one per core)")

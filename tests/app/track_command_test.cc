@@ -103,6 +103,25 @@ TEST_F(TrackCommandTest, DatasetWithSeveralTrackers) {
   }
 }
 
+TEST_F(TrackCommandTest, TraceWritesTheBaselinesStatePerFrame) {
+  const fs::path trace = out_ / "a.tsv";
+  CommandRun run = Run("track --tracker rgbdocc --sequence " + (Dataset() / "a").string() +
+                       " --out " + (out_ / "a.txt").string() + " --trace " + trace.string());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  const std::string text = test::ReadFile(trace);
+  EXPECT_EQ(text.rfind("frame\toutcome\t", 0), 0u) << text.substr(0, 80);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), kFrames + 1);
+  EXPECT_NE(text.find("\n0\tstarted\t"), std::string::npos);
+  // A dataset: TRACEDIR/<tracker>/<seq>.tsv, only for trackers with a state.
+  const fs::path traces = out_ / "traces";
+  run = Run("track --tracker rgbd,kcf --dataset " + Dataset().string() + " --out " +
+            (out_ / "results").string() + " --trace " + traces.string());
+  ASSERT_EQ(run.status, 0) << run.out << run.err;
+  EXPECT_TRUE(fs::exists(traces / "rgbd" / "a.tsv"));
+  EXPECT_TRUE(fs::exists(traces / "rgbd" / "b.tsv"));
+  EXPECT_FALSE(fs::exists(traces / "kcf"));
+}
+
 TEST_F(TrackCommandTest, BadInputIsOneMessageAndNonZeroExit) {
   CommandRun run = Run("track --tracker nosuch --sequence " + (Dataset() / "a").string() +
                        " --out " + (out_ / "x.txt").string());

@@ -68,7 +68,9 @@ staged)
   }
   [ "$(complete_words rgbdtrack tr)" = "track" ] || fail "completion of 'rgbdtrack tr'"
   got=$(complete_words rgbdtrack track --tr)
-  [ "$got" = "--tracker" ] || fail "completion of 'rgbdtrack track --tr': '$got'"
+  [ "$got" = "--tracker --trace" ] || fail "completion of 'rgbdtrack track --tr': '$got'"
+  got=$(complete_words rgbdtrack track --track)
+  [ "$got" = "--tracker" ] || fail "completion of 'rgbdtrack track --track': '$got'"
   got=$(complete_words rgbdtrack annotate --view "")
   [ "$got" = "color depth blend side" ] || fail "completion of 'annotate --view': '$got'"
   echo "staged binary runs; $(find "$stage" -type f | wc -l) files in place"

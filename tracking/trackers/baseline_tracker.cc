@@ -321,11 +321,14 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     state_.detector_confidence = 0.0;
     if (occlusion) {
       EnterOcclusion(frame, predicted);
+      state_.outcome = BaselineState::Outcome::kNoCandidate;
       return WhileOccluded(frame);
     }
     box_ = predicted;
     depth_velocity_mm_ *= options_.depth_velocity_decay;
     const double c = options_.alpha * flow.confidence / (1.0 + options_.alpha);
+    state_.outcome = c < options_.lost_confidence ? BaselineState::Outcome::kLost
+                                                  : BaselineState::Outcome::kTracked;
     if (c < options_.lost_confidence) return TrackResult{std::nullopt, c};
     return Output(box_, c);
   }
@@ -362,6 +365,7 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
     if (std::max(state_.occlusion_likelihood, at_last) > options_.occlusion_enter) {
       state_.occlusion_likelihood = std::max(state_.occlusion_likelihood, at_last);
       EnterOcclusion(frame, at_last > state_.occlusion_likelihood ? box_ : chosen);
+      state_.outcome = BaselineState::Outcome::kCovered;
       return WhileOccluded(frame);
     }
   }
@@ -387,6 +391,8 @@ TrackResult BaselineTracker::Track(const RgbdFrame& frame, const cv::Mat& gray) 
       state_.occlusion_likelihood < options_.occlusion_enter) {
     UpdateModels(frame, followed);
   }
+  state_.outcome = confidence < options_.lost_confidence ? BaselineState::Outcome::kLost
+                                                         : BaselineState::Outcome::kTracked;
   if (confidence < options_.lost_confidence) return TrackResult{std::nullopt, confidence};
   return Output(reported, confidence);
 }
@@ -579,9 +585,11 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   }
   if (!recovered) {
     state_.detector_confidence = 0.0;
+    state_.outcome = BaselineState::Outcome::kOccluded;
     return WhileOccluded(frame);
   }
   state_.occluded = false;
+  state_.outcome = BaselineState::Outcome::kRecovered;
   state_.occluder = DepthGaussian{};
   state_.occluder_box.reset();
   state_.detector_confidence = recovered->detector;
@@ -677,6 +685,49 @@ MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {
     return std::nullopt;  // all of it under the occluder: its edge, not the target
   }
   return part;
+}
+
+const char* OutcomeName(BaselineState::Outcome outcome) {
+  switch (outcome) {
+    case BaselineState::Outcome::kStarted:
+      return "started";
+    case BaselineState::Outcome::kTracked:
+      return "tracked";
+    case BaselineState::Outcome::kLost:
+      return "lost";
+    case BaselineState::Outcome::kNoCandidate:
+      return "no_candidate";
+    case BaselineState::Outcome::kCovered:
+      return "covered";
+    case BaselineState::Outcome::kOccluded:
+      return "occluded";
+    case BaselineState::Outcome::kRecovered:
+      return "recovered";
+  }
+  return "?";
+}
+
+std::vector<Tracker::TraceField> BaselineTracker::Trace() const {
+  const auto number = [](double v) { return FormatNumber(v); };
+  const auto depth = [&](const DepthGaussian& g, bool sigma) {
+    return number(g.IsValid() ? (sigma ? g.sigma_mm : g.mean_mm) : 0.0);
+  };
+  const BaselineState& s = state_;
+  const Box& m = s.model_box ? *s.model_box : box_;
+  return {{"outcome", OutcomeName(s.outcome)},
+          {"occluded", s.occluded ? "1" : "0"},
+          {"occlusion", number(s.occlusion_likelihood)},
+          {"detector", number(s.detector_confidence)},
+          {"flow", number(s.flow_confidence)},
+          {"candidates", std::to_string(s.num_candidates)},
+          {"target_mm", depth(s.target, false)},
+          {"target_sigma_mm", depth(s.target, true)},
+          {"occluder_mm", depth(s.occluder, false)},
+          {"occluder_sigma_mm", depth(s.occluder, true)},
+          {"model_x", number(m.x)},
+          {"model_y", number(m.y)},
+          {"model_w", number(m.w)},
+          {"model_h", number(m.h)}};
 }
 
 void BaselineTracker::SetReference() {

@@ -237,6 +237,17 @@ BaselineOptions BaselineVariant(const std::string& name);
 // What the tracker concluded in the last Update(), for the annotator's
 // depth panel and the inspection views.
 struct BaselineState {
+  // How the last Update() ended: why a frame has its box, or none.
+  enum class Outcome {
+    kStarted,      // Init() or Correct(), no Update() since
+    kTracked,      // a candidate agreed with the target's depth: its box
+    kLost,         // outside the occlusion state, too unsure for a box
+    kNoCandidate,  // no candidate at the target's depth: occlusion entered
+    kCovered,      // an unsure detector and a nearer surface: occlusion entered
+    kOccluded,     // in the occlusion state, no candidate passed the recovery test
+    kRecovered,    // a candidate passed the recovery test
+  };
+  Outcome outcome = Outcome::kStarted;
   bool occluded = false;
   double occlusion_likelihood = 0.0;  // O_i of the last box
   DepthGaussian target;
@@ -247,6 +258,10 @@ struct BaselineState {
   double flow_confidence = 0.0;       // c_t
   int num_candidates = 0;
 };
+
+// The outcome's name in traces: "started", "tracked", "lost",
+// "no_candidate", "covered", "occluded", "recovered".
+const char* OutcomeName(BaselineState::Outcome outcome);
 
 class BaselineTracker : public Tracker {
  public:
@@ -267,6 +282,11 @@ class BaselineTracker : public Tracker {
   // None: the occlusion state, which searches for the target; false (give
   // up) without occlusion handling or a depth model.
   bool Correct(const RgbdFrame& frame, const MaybeBox& box) override;
+
+  // outcome, occluded, O_i, c_d, c_t, candidates, the target's and the
+  // occluder's depth (mean and sigma in mm, 0 when there is none), the
+  // box the models track.
+  std::vector<TraceField> Trace() const override;
 
   const BaselineOptions& Options() const { return options_; }
   const BaselineState& State() const { return state_; }

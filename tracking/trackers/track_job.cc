@@ -9,6 +9,7 @@
 
 #include "tracking/core/data_error.h"
 #include "tracking/core/parallel_for.h"
+#include "tracking/core/text_io.h"
 #include "tracking/core/thread_rand.h"
 #include "tracking/io/dataset.h"
 
@@ -79,7 +80,8 @@ void ResetRunRandomness() {
 std::optional<TrackRun> RunTracker(Tracker& tracker,
                                    Sequence& sequence,
                                    const ProgressCallback& progress,
-                                   const TrackStart& start) {
+                                   const TrackStart& start,
+                                   bool record_trace) {
   TrackRun run;
   run.tracker = tracker.Name();
   run.sequence = sequence.Name();
@@ -88,6 +90,19 @@ std::optional<TrackRun> RunTracker(Tracker& tracker,
   const Box init = StartBox(sequence.Info(), start);
   ResetRunRandomness();
   tracker.Init(*sequence.Frame(start.frame), init);
+  const auto keep_trace = [&](int frame) {
+    if (!record_trace) return;
+    std::vector<Tracker::TraceField> fields = tracker.Trace();
+    if (fields.empty()) return;
+    if (run.trace_names.empty()) {
+      for (const Tracker::TraceField& f : fields) run.trace_names.push_back(f.name);
+    }
+    std::vector<std::string> values;
+    values.reserve(fields.size());
+    for (Tracker::TraceField& f : fields) values.push_back(std::move(f.value));
+    run.trace.emplace_back(frame, std::move(values));
+  };
+  keep_trace(start.frame);
   run.results.reserve(length);
   run.results.assign(static_cast<std::size_t>(start.frame), TrackResult{std::nullopt, 0.0});
   run.results.push_back({init, 1.0});
@@ -99,9 +114,24 @@ std::optional<TrackRun> RunTracker(Tracker& tracker,
     const auto ended = std::chrono::steady_clock::now();
     run.timing.updates += 1;
     run.timing.update_seconds += std::chrono::duration<double>(ended - began).count();
+    keep_trace(i);
     if (progress && !progress(static_cast<double>(i + 1) / length)) return std::nullopt;
   }
   return run;
+}
+
+void WriteTrace(const std::filesystem::path& file, const TrackRun& run) {
+  if (run.trace_names.empty()) return;
+  std::string text = "frame";
+  for (const std::string& name : run.trace_names) text += '\t' + name;
+  text += '\n';
+  for (const auto& [frame, values] : run.trace) {
+    text += std::to_string(frame);
+    for (const std::string& v : values) text += '\t' + v;
+    text += '\n';
+  }
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  WriteFileAtomically(file, text);
 }
 
 // ---- TrackJob ----------------------------------------------------------------
@@ -115,13 +145,15 @@ std::optional<TrackRun> TrackJob::Run(const ProgressCallback& progress) const {
   // The tracker first: a misspelt name is reported before any file is read.
   std::unique_ptr<Tracker> tracker = Create(options_.create_tracker, options_.tracker);
   std::unique_ptr<Sequence> sequence = Sequence::Open(options_.sequence_dir);
-  std::optional<TrackRun> run = RunTracker(*tracker, *sequence, progress, options_.start);
+  std::optional<TrackRun> run = RunTracker(*tracker, *sequence, progress, options_.start,
+                                           !options_.trace_file.empty());
   if (run && !options_.results_file.empty()) {
     if (options_.results_file.has_parent_path()) {
       std::filesystem::create_directories(options_.results_file.parent_path());
     }
     WritePtbResults(options_.results_file, run->results, /*write_confidence=*/true);
   }
+  if (run && !options_.trace_file.empty()) WriteTrace(options_.trace_file, *run);
   return run;
 }
 
@@ -164,14 +196,20 @@ std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progr
           if (!sequence_progress(static_cast<double>(t) / num_trackers)) return false;
           std::unique_ptr<Tracker> tracker = Create(options_.create_tracker, report.trackers[t]);
           const std::optional<TrackRun> run =
-              RunTracker(*tracker, *sequence, [&](double done) {
-                return sequence_progress((t + done) / num_trackers);
-              });
+              RunTracker(
+                  *tracker, *sequence,
+                  [&](double done) { return sequence_progress((t + done) / num_trackers); },
+                  TrackStart{}, !options_.trace_dir.empty());
           if (!run) return false;
           const std::filesystem::path file =
               ResultsFile(options_.results_dir, report.trackers[t], entry.name);
           std::filesystem::create_directories(file.parent_path());
           WritePtbResults(file, run->results, /*write_confidence=*/true);
+          if (!options_.trace_dir.empty()) {
+            std::filesystem::path trace =
+                ResultsFile(options_.trace_dir, report.trackers[t], entry.name);
+            WriteTrace(trace.replace_extension(".tsv"), *run);
+          }
           timings[s][t] = run->timing;
         }
         return true;

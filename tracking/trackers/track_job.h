@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tracking/core/progress.h"
@@ -36,7 +37,17 @@ struct TrackRun {
   // One per frame; frame 0 is the init box with confidence 1.
   std::vector<TrackResult> results;
   TrackTiming timing;
+  // With a trace recorded (and a tracker that has one, Tracker::Trace):
+  // the field names, and for each frame from the start frame on its
+  // number and values.
+  std::vector<std::string> trace_names;
+  std::vector<std::pair<int, std::vector<std::string>>> trace;
 };
+
+// The trace of `run` as a tab-separated table: a header "frame" and the
+// field names, then a row per frame. Throws DataError naming the file when
+// it cannot be written. Nothing is written for a run without a trace.
+void WriteTrace(const std::filesystem::path& file, const TrackRun& run);
 
 // The box a tracker starts from: init.txt, else the first ground-truth row
 // (ReadPtbSequence already falls back to it). Throws DataError naming the
@@ -71,10 +82,13 @@ void ResetRunRandomness();
 // returning false cancels and RunTracker returns none. Throws DataError for
 // an unreadable frame or a missing init box, std::invalid_argument for a bad
 // start (StartBox) or when the tracker refuses the box.
+// With `record_trace`, the run keeps the tracker's Trace() after Init and
+// after every Update.
 std::optional<TrackRun> RunTracker(Tracker& tracker,
                                    Sequence& sequence,
                                    const ProgressCallback& progress = {},
-                                   const TrackStart& start = {});
+                                   const TrackStart& start = {},
+                                   bool record_trace = false);
 
 // Makes the tracker of a name (a tuned baseline, say); an empty factory
 // means CreateTracker. Its Name() names the results.
@@ -87,6 +101,8 @@ struct TrackJobOptions {
   std::filesystem::path sequence_dir;
   // The PTB results file; empty: not written.
   std::filesystem::path results_file;
+  // The tracker's per-frame trace (WriteTrace); empty: none recorded.
+  std::filesystem::path trace_file;
   // Empty: CreateTracker.
   TrackerFactory create_tracker;
   // Frame 0 and the sequence's init box unless set.
@@ -117,6 +133,8 @@ struct TrackBatchOptions {
   std::vector<std::string> trackers;
   // RESDIR: RESDIR/<tracker>/<seq>.txt.
   std::filesystem::path results_dir;
+  // Non-empty: each run's trace (WriteTrace) as TRACEDIR/<tracker>/<seq>.tsv.
+  std::filesystem::path trace_dir;
   // Sequences run in parallel, each thread with its own tracker instances
   // and its own Sequence (frames are not shared between threads); 0: one
   // per core.

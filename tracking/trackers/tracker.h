@@ -39,6 +39,16 @@ class Tracker {
   // trackers that can keep what they learnt and search override it. Throws
   // std::invalid_argument as Init() does for a box it cannot take.
   virtual bool Correct(const RgbdFrame& frame, const MaybeBox& box);
+
+  // What the tracker concluded in the last Init() or Update(), as named
+  // values (the same names in the same order after every call), for
+  // `rgbdtrack track --trace`: why a frame got its box, or none. Empty
+  // (the default) for a tracker that says nothing beyond its result.
+  struct TraceField {
+    std::string name;
+    std::string value;
+  };
+  virtual std::vector<TraceField> Trace() const { return {}; }
 };
 
 // Every name CreateTracker accepts, in a stable order.

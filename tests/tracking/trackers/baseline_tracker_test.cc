@@ -97,15 +97,50 @@ TEST(BaselineTrackerTest, NoBoxWhileFullyOccludedThenRecovers) {
   ASSERT_TRUE(clip.truth[0].has_value());
   BaselineTracker occ(BaselineVariant("rgbdocc"), "rgbdocc");
   occ.Init(clip.frames[0], *clip.truth[0]);
+  EXPECT_EQ(occ.State().outcome, BaselineState::Outcome::kStarted);
   std::vector<TrackResult> results{{*clip.truth[0], 1.0}};
   std::vector<double> likelihood{0.0};
+  std::vector<BaselineState::Outcome> outcomes{BaselineState::Outcome::kStarted};
   int first_occluded = -1;
   for (size_t i = 1; i < clip.frames.size(); ++i) {
     results.push_back(occ.Update(clip.frames[i]));
     likelihood.push_back(occ.State().occlusion_likelihood);
+    outcomes.push_back(occ.State().outcome);
     if (first_occluded < 0 && occ.State().occluded) first_occluded = static_cast<int>(i);
   }
   ASSERT_GT(first_occluded, 5) << "never entered the occlusion state";
+  // The outcomes tell the same story as the state and the boxes: tracked
+  // until the frame that enters the occlusion state (covered, or no
+  // candidate at the target's depth), occluded after it until a recovery,
+  // and a frame without a box outside the occlusion state is a lost one.
+  for (int i = 1; i < first_occluded; ++i) {
+    EXPECT_TRUE(outcomes[i] == BaselineState::Outcome::kTracked ||
+                outcomes[i] == BaselineState::Outcome::kLost)
+        << "frame " << i << ": " << OutcomeName(outcomes[i]);
+  }
+  EXPECT_TRUE(outcomes[first_occluded] == BaselineState::Outcome::kCovered ||
+              outcomes[first_occluded] == BaselineState::Outcome::kNoCandidate)
+      << OutcomeName(outcomes[first_occluded]);
+  EXPECT_EQ(outcomes[first_occluded + 1], BaselineState::Outcome::kOccluded);
+  // (The person coming out from behind the cabinet may be recovered, lost
+  // to it again and recovered more than once: 3 times on the demo.)
+  EXPECT_GE(std::count(outcomes.begin(), outcomes.end(), BaselineState::Outcome::kRecovered), 1);
+  for (size_t i = 1; i < outcomes.size(); ++i) {
+    if (outcomes[i] == BaselineState::Outcome::kTracked) {
+      EXPECT_TRUE(results[i].box) << i;
+    }
+    if (outcomes[i] == BaselineState::Outcome::kLost) {
+      EXPECT_FALSE(results[i].box) << i;
+    }
+    if (outcomes[i] == BaselineState::Outcome::kRecovered) {
+      EXPECT_TRUE(results[i].box) << i;
+    }
+  }
+  // Its trace names the outcome first, then the same fields every frame.
+  const std::vector<Tracker::TraceField> trace = occ.Trace();
+  ASSERT_GE(trace.size(), 10u);
+  EXPECT_EQ(trace[0].name, "outcome");
+  EXPECT_EQ(trace[0].value, OutcomeName(outcomes.back()));
 
   int hidden = 0, hidden_without_box = 0, first_hidden = -1, last_hidden = -1;
   for (size_t i = 0; i < clip.truth.size(); ++i) {

@@ -2,6 +2,7 @@
 // dataset batch in parallel, cancelling, and bad input.
 #include "tracking/trackers/track_job.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -276,6 +277,63 @@ TEST_F(TrackJobTest, BatchSameResultsAsOneSequence) {
   ASSERT_TRUE(TrackJob(single).Run());
   EXPECT_EQ(test::ReadFile(single.results_file),
             test::ReadFile(ResultsFile(options.results_dir, "medianflow", "walk")));
+}
+
+// --trace: the baseline's state after Init and every Update, one row a
+// frame under a header; the same file from the batch; the results do not
+// change; a tracker without a state writes no trace.
+TEST_F(TrackJobTest, TraceRecordsTheBaselinesStateEveryFrame) {
+  TrackJobOptions plain;
+  plain.tracker = "rgbdocc";
+  plain.sequence_dir = Sequence1();
+  plain.results_file = out_ / "plain.txt";
+  ASSERT_TRUE(TrackJob(plain).Run());
+  TrackJobOptions traced = plain;
+  traced.results_file = out_ / "traced.txt";
+  traced.trace_file = out_ / "traces" / "walk.tsv";
+  const std::optional<TrackRun> run = TrackJob(traced).Run();
+  ASSERT_TRUE(run);
+  EXPECT_EQ(test::ReadFile(plain.results_file), test::ReadFile(traced.results_file));
+  ASSERT_EQ(static_cast<int>(run->trace.size()), kFrames);
+  ASSERT_FALSE(run->trace_names.empty());
+  EXPECT_EQ(run->trace_names.front(), "outcome");
+  for (int i = 0; i < kFrames; ++i) {
+    EXPECT_EQ(run->trace[i].first, i);
+    EXPECT_EQ(run->trace[i].second.size(), run->trace_names.size()) << i;
+  }
+  EXPECT_EQ(run->trace[0].second.front(), "started");
+
+  const std::string text = test::ReadFile(traced.trace_file);
+  std::vector<std::string> lines;
+  for (std::string::size_type at = 0, end; at < text.size(); at = end + 1) {
+    end = text.find('\n', at);
+    ASSERT_NE(end, std::string::npos) << "the last line has no newline";
+    lines.push_back(text.substr(at, end - at));
+  }
+  ASSERT_EQ(static_cast<int>(lines.size()), kFrames + 1);
+  EXPECT_EQ(lines[0].rfind("frame\toutcome\toccluded\t", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("0\tstarted\t0\t", 0), 0u) << lines[1];
+  // A frame's row: its number, then every field. The walker is in plain
+  // sight: every frame after the first is tracked, outside the occlusion
+  // state.
+  for (int i = 1; i < kFrames; ++i) {
+    EXPECT_EQ(lines[i + 1].rfind(std::to_string(i) + "\ttracked\t0\t", 0), 0u) << lines[i + 1];
+    EXPECT_EQ(std::count(lines[i + 1].begin(), lines[i + 1].end(), '\t'),
+              static_cast<long>(run->trace_names.size()));
+  }
+
+  TrackBatchOptions batch;
+  batch.dataset_dir = dataset_;
+  batch.trackers = {"rgbdocc", "kcf"};
+  batch.results_dir = out_ / "results";
+  batch.trace_dir = out_ / "batch_traces";
+  batch.num_threads = 2;
+  ASSERT_TRUE(TrackBatchJob(batch).Run());
+  EXPECT_EQ(test::ReadFile(batch.trace_dir / "rgbdocc" / "walk.tsv"), text);
+  EXPECT_TRUE(fs::exists(batch.trace_dir / "rgbdocc" / "walk2.tsv"));
+  EXPECT_FALSE(fs::exists(batch.trace_dir / "kcf"));
+  EXPECT_EQ(test::ReadFile(ResultsFile(batch.results_dir, "rgbdocc", "walk")),
+            test::ReadFile(plain.results_file));
 }
 
 TEST_F(TrackJobTest, ResultsDoNotDependOnWhatTheThreadDrewBefore) {
