@@ -31,6 +31,7 @@ struct TrackOptions {
   std::string out;
   std::string params;
   std::string trace;  // a FILE (--sequence) or TRACEDIR (--dataset); empty: none
+  std::string shard;  // "i/N" (--dataset); empty: every sequence
   int threads = 1;
   std::string init;     // "x,y,w,h"; empty: the sequence's
   int init_frame = 0;
@@ -117,6 +118,15 @@ void Validate(const TrackOptions& options) {
                                "start from their own init.txt");
   }
   if (!options.init.empty()) ParseInitOption(options.init);
+  if (!options.shard.empty()) {
+    if (options.dataset.empty()) {
+      throw CLI::ValidationError("--shard", "shards a dataset (--dataset)");
+    }
+    if (!tracking::ParseShard(options.shard)) {
+      throw CLI::ValidationError(
+          "--shard", "expected i/N with 1 <= i <= N, e.g. 2/4, not \"" + options.shard + "\"");
+    }
+  }
 }
 
 int RunSequence(const TrackOptions& options) {
@@ -147,6 +157,7 @@ int RunDataset(const TrackOptions& options) {
   job.trackers = options.trackers;
   job.results_dir = options.out;
   job.trace_dir = options.trace;
+  if (!options.shard.empty()) job.shard = *tracking::ParseShard(options.shard);
   job.num_threads = options.threads;
   job.create_tracker = TrackerFactoryFor(options);
   ProgressBar bar("track");
@@ -212,6 +223,11 @@ void RegisterTrackCommand(CLI::App& app, Action& action) {
                   "(the baseline: why each frame has its box or none, O_i, c_d, c_t, the "
                   "depth models): with --sequence a FILE, with --dataset TRACEDIR, written "
                   "as TRACEDIR/<tracker>/<seq>.tsv. Trackers without a state write none");
+  sub->add_option("--shard",
+                  options->shard,
+                  "With --dataset: track only shard i of N (1-based: 1/4 .. 4/4; sequence k "
+                  "of the manifest is in shard k mod N + 1), into the same RESDIR as the "
+                  "other shards: for N processes or machines, e.g. a Slurm array job");
   sub->add_option("--threads",
                   options->threads,
                   "With --dataset: sequences tracked in parallel (0: one per core)")

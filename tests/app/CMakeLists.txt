@@ -48,3 +48,9 @@ target_compile_definitions(app_project_command_test PRIVATE
   RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_project_command_test rgbdtrack)
+
+# scripts/sharded_benchmark.sh (the cluster example of the README) against
+# one unsharded run.
+add_test(NAME app_sharded_benchmark_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_benchmark_test.sh
+                 $<TARGET_FILE:rgbdtrack> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -6,6 +6,7 @@ add_library(rgbd_tracking_core
   depth_colormap.cc
   logging.cc
   parallel_for.cc
+  shard.cc
   stage_profile.cc
   text_io.cc
   thread_rand.cc

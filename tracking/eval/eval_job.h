@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tracking/core/progress.h"
+#include "tracking/core/shard.h"
 #include "tracking/eval/evaluation.h"
 #include "tracking/io/dataset.h"
 
@@ -17,23 +18,6 @@ namespace rgbd::tracking {
 // table with ranks, and the VOT long-term measures. A run can cover one shard
 // of the sequences; shard reports merge into the report of the whole run,
 // identical to the one a single run gives.
-
-// Sequence i of the dataset (0-based, in manifest order) belongs to shard
-// i % count, so that shards get similar work.
-struct Shard {
-  // 0-based here; 1-based in text ("2/4" is index 1).
-  int index = 0;
-  int count = 1;
-
-  bool Contains(int sequence_index) const { return sequence_index % count == index; }
-  // 0 <= index < count.
-  bool Check() const;
-};
-
-// "i/N" with 1 <= i <= N, 1-based like Slurm array task ids and GNU
-// parallel's {#}; none when malformed.
-std::optional<Shard> ParseShard(const std::string& text);
-std::string ToString(const Shard& shard);
 
 // A sequence as a report records it.
 struct EvalSequence {

@@ -161,7 +161,7 @@ std::optional<TrackRun> TrackJob::Run(const ProgressCallback& progress) const {
 
 bool TrackBatchOptions::Check() const {
   return !dataset_dir.empty() && !results_dir.empty() && !trackers.empty() &&
-         num_threads >= 0;
+         num_threads >= 0 && shard.Check();
 }
 
 TrackBatchJob::TrackBatchJob(TrackBatchOptions options) : options_(std::move(options)) {}
@@ -178,7 +178,14 @@ std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progr
     }
     report.trackers.push_back(canonical);
   }
-  const Dataset dataset = ReadDataset(options_.dataset_dir);
+  Dataset dataset = ReadDataset(options_.dataset_dir);
+  if (options_.shard.count > 1) {
+    std::vector<DatasetSequence> kept;
+    for (std::size_t i = 0; i < dataset.sequences.size(); ++i) {
+      if (options_.shard.Contains(static_cast<int>(i))) kept.push_back(dataset.sequences[i]);
+    }
+    dataset.sequences = std::move(kept);
+  }
   const int n = static_cast<int>(dataset.sequences.size());
   for (const DatasetSequence& s : dataset.sequences) report.sequences.push_back(s.name);
   const int num_trackers = static_cast<int>(report.trackers.size());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tracking/core/progress.h"
+#include "tracking/core/shard.h"
 #include "tracking/io/ptb_format.h"
 #include "tracking/io/sequence.h"
 #include "tracking/trackers/tracker.h"
@@ -135,6 +136,10 @@ struct TrackBatchOptions {
   std::filesystem::path results_dir;
   // Non-empty: each run's trace (WriteTrace) as TRACEDIR/<tracker>/<seq>.tsv.
   std::filesystem::path trace_dir;
+  // Only the sequences of this shard (all by default): N processes or
+  // machines, each with its own shard, write the results of the whole
+  // dataset into one RESDIR between them.
+  Shard shard;
   // Sequences run in parallel, each thread with its own tracker instances
   // and its own Sequence (frames are not shared between threads); 0: one
   // per core.
@@ -143,7 +148,7 @@ struct TrackBatchOptions {
   // sequence, so it must be safe to call from several threads at once.
   TrackerFactory create_tracker;
 
-  // Non-empty folders and trackers, num_threads >= 0.
+  // Non-empty folders and trackers, num_threads >= 0, a valid shard.
   bool Check() const;
 };
 
@@ -154,7 +159,7 @@ struct TrackBatchReport {
   std::vector<TrackTiming> timings;
   // Over every tracker and sequence: the overall fps.
   TrackTiming overall;
-  // Names of the sequences, in dataset order.
+  // Names of the sequences tracked (those of the shard), in dataset order.
   std::vector<std::string> sequences;
 };
 

@@ -336,6 +336,28 @@ TEST_F(TrackJobTest, TraceRecordsTheBaselinesStateEveryFrame) {
             test::ReadFile(plain.results_file));
 }
 
+// A shard tracks its own sequences only (k mod N): shard 2/2 of
+// {walk, walk2} is walk2, with the same results as the whole run.
+TEST_F(TrackJobTest, ShardTracksItsOwnSequences) {
+  TrackBatchOptions whole;
+  whole.dataset_dir = dataset_;
+  whole.trackers = {"kcf"};
+  whole.results_dir = out_ / "whole";
+  ASSERT_TRUE(TrackBatchJob(whole).Run());
+  TrackBatchOptions second = whole;
+  second.results_dir = out_ / "second";
+  second.shard = *ParseShard("2/2");
+  const std::optional<TrackBatchReport> report = TrackBatchJob(second).Run();
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->sequences, (std::vector<std::string>{"walk2"}));
+  EXPECT_EQ(report->overall.updates, kFrames - 1);
+  EXPECT_FALSE(fs::exists(ResultsFile(second.results_dir, "kcf", "walk")));
+  EXPECT_EQ(test::ReadFile(ResultsFile(second.results_dir, "kcf", "walk2")),
+            test::ReadFile(ResultsFile(whole.results_dir, "kcf", "walk2")));
+  second.shard = Shard{2, 2};
+  EXPECT_FALSE(second.Check());
+}
+
 TEST_F(TrackJobTest, ResultsDoNotDependOnWhatTheThreadDrewBefore) {
   // MIL samples its windows with OpenCV's per-thread cv::theRNG(): in a
   // batch, a worker that tracked other sequences first has moved it, so
