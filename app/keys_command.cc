@@ -111,6 +111,9 @@ const std::map<std::string, std::string>& Descriptions() {
        "Cycle the tracker whose failures are inspected."},
       {"tracker.run_tracker",
        "Run a tracker over the open sequence from its init box and show its results."},
+      {"benchmarkAction",
+       "Evaluate the loaded results (or a dataset and results folder) as `eval` does and "
+       "open the HTML report."},
       {"settings.keyboard_shortcuts", "Remap the keys."},
       {"help.keyboard_shortcuts", "List every key, as remapped."},
   };

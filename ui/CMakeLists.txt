@@ -4,6 +4,7 @@ set(CMAKE_AUTORCC ON)
 
 add_library(rgbd_ui
   annotation_controller.cc
+  benchmark_runner.cc
   depth_histogram_panel.cc
   failure_inspector.cc
   failure_plot.cc

@@ -105,6 +105,14 @@ void FailureInspector::BuildDock(QMainWindow* window) {
   bar->addWidget(compare);
   bar->addWidget(compare_combo_);
   bar->addStretch(1);
+  report_label_ = new QLabel(panel);
+  report_label_->setObjectName("failureReportLink");
+  report_label_->setTextFormat(Qt::RichText);
+  report_label_->setTextInteractionFlags(Qt::LinksAccessibleByMouse |
+                                         Qt::LinksAccessibleByKeyboard);
+  report_label_->setOpenExternalLinks(false);  // the window's opener opens it
+  report_label_->hide();  // until Tracker ▸ Benchmark… wrote a report
+  bar->addWidget(report_label_);
   layout->addLayout(bar);
   plot_ = new FailurePlot(model_, panel);
   auto* scroll = new QScrollArea(panel);
@@ -137,6 +145,8 @@ void FailureInspector::BuildDock(QMainWindow* window) {
   connect(next, &QToolButton::clicked, this,
           [this] { JumpToFailure(tracking::SearchDirection::kForward); });
   connect(compare, &QCheckBox::toggled, this, &FailureInspector::SetCompare);
+  connect(report_label_, &QLabel::linkActivated, this,
+          [this](const QString& link) { emit openUrlRequested(QUrl(link)); });
   connect(view_, &QObject::destroyed, this, [this] { view_ = nullptr; });
   // The check box and the menu action show the same state.
   connect(this, &FailureInspector::overlaysChanged, compare, [this, compare] {
@@ -227,6 +237,7 @@ void FailureInspector::OnModelChanged() {
   }
   plot_->SetHighlighted(tracker());
   plot_->SetLength(sequence_->length());
+  UpdateReportLink();
   if (unload_menu_) {
     unload_menu_->clear();
     for (int i = 0; i < model_->size(); ++i) {
@@ -265,7 +276,45 @@ void FailureInspector::SetTracker(int index) {
     visible_check_->setChecked(model_->at(index).visible);
   }
   plot_->SetHighlighted(index);
+  UpdateReportLink();
   emit overlaysChanged();
+}
+
+void FailureInspector::SetReport(const QString& index_html,
+                                 const QHash<QString, QString>& anchors) {
+  report_index_ = index_html;
+  report_anchors_ = anchors;
+  UpdateReportLink();
+}
+
+QUrl FailureInspector::ReportLink(int index) const {
+  if (report_index_.isEmpty() || index < 0 || index >= model_->size()) return {};
+  const auto it = report_anchors_.find(model_->at(index).name);
+  if (it == report_anchors_.end()) return {};
+  QUrl url = QUrl::fromLocalFile(report_index_);
+  url.setFragment(*it);
+  return url;
+}
+
+void FailureInspector::UpdateReportLink() {
+  if (report_index_.isEmpty()) {
+    report_label_->hide();
+    return;
+  }
+  report_label_->show();
+  const int index = tracker();
+  const QUrl url = ReportLink(index);
+  if (url.isEmpty()) {
+    report_label_->setText(tr("<span style=\"color:gray\">Report section</span>"));
+    report_label_->setToolTip(index < 0 ? tr("No tracker chosen")
+                                        : tr("%1 is not in the last benchmark report (%2)")
+                                              .arg(model_->at(index).name, report_index_));
+    return;
+  }
+  report_label_->setText(tr("<a href=\"%1\">Report section</a>")
+                             .arg(url.toString(QUrl::FullyEncoded).toHtmlEscaped()));
+  report_label_->setToolTip(tr("Open %1's section of the benchmark report (%2)")
+                                .arg(model_->at(index).name, url.toDisplayString()));
 }
 
 void FailureInspector::SetCompareTracker(int index) {

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <QHash>
 #include <QObject>
 #include <QString>
+#include <QUrl>
 #include <QStringList>
 #include <utility>
 #include <vector>
@@ -13,6 +15,7 @@
 class QAction;
 class QCheckBox;
 class QComboBox;
+class QLabel;
 class QDockWidget;
 class QMainWindow;
 class QMenu;
@@ -74,6 +77,16 @@ class FailureInspector : public QObject {
   void SetCompare(bool compare);
   bool compare() const;
 
+  // The report of the last Tracker ▸ Benchmark… (its index.html) and the
+  // section anchor of each tracker in it, by tracker name; the dock then
+  // links the chosen tracker to its section.
+  void SetReport(const QString& index_html, const QHash<QString, QString>& anchors);
+  // index.html#<anchor> of the tracker at `index` in the model; empty
+  // without a report or when the report does not have that tracker.
+  QUrl ReportLink(int index) const;
+  // The dock's "Report section" label.
+  QLabel* reportLabel() const { return report_label_; }
+
   // Moves to the start of the next (previous) failure span of the chosen
   // type and tracker; false, with a message, when there is none.
   bool JumpToFailure(tracking::SearchDirection direction);
@@ -85,6 +98,8 @@ class FailureInspector : public QObject {
   void jobStarted(const QString& text);
   void failed(const QString& title, const QString& message);
   void message(const QString& text);
+  // The report link was clicked: the window opens the URL.
+  void openUrlRequested(const QUrl& url);
 
  private:
   void BuildDock(QMainWindow* window);
@@ -93,6 +108,7 @@ class FailureInspector : public QObject {
   void ShowRunDialog();
   void OnModelChanged();
   void OnOpened();
+  void UpdateReportLink();
   void Cycle(QComboBox* combo);
   QString TypeName(tracking::FailureType type) const;
   const tracking::FailureAnalysis* Analysis(int index) const;
@@ -111,6 +127,9 @@ class FailureInspector : public QObject {
   QComboBox* compare_combo_ = nullptr;
   QComboBox* type_combo_ = nullptr;
   QCheckBox* visible_check_ = nullptr;
+  QLabel* report_label_ = nullptr;
+  QString report_index_;
+  QHash<QString, QString> report_anchors_;
   QAction* compare_action_ = nullptr;
   QMenu* unload_menu_ = nullptr;
   tracking::FailureType type_ = tracking::FailureType::kNone;

@@ -3,6 +3,7 @@
 #include <QFile>
 #include <QString>
 #include <QtCharts/QChart>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -125,7 +126,49 @@ void ErrorTableHtml(const tracking::EvalReport& report, std::ostringstream& html
   html << "</table>\n";
 }
 
+// A section a tracker: its pooled scores and its success on every sequence.
+void TrackerSectionsHtml(const tracking::EvalReport& report, std::ostringstream& html) {
+  html << "<h2>Trackers</h2>\n";
+  for (const tracking::TrackerEvaluation& tracker : report.trackers) {
+    const tracking::TypeErrors e = tracker.all.Errors();
+    html << "<section id=\"" << TrackerAnchor(tracker.name) << "\">\n<h3>" << Escape(tracker.name)
+         << "</h3>\n<p>Success " << Percent(tracker.all.Success()) << " %, AUC "
+         << Fixed(tracker.all.Auc(), 3) << "; Type I " << Percent(e.type1) << " %, Type II "
+         << Percent(e.type2) << " %, Type III " << Percent(e.type3)
+         << " %; mean centre error " << Fixed(tracker.mean_center_error, 1)
+         << " px.</p>\n<table><tr><th>sequence</th><th>frames</th><th>success</th>"
+            "<th>Type I</th><th>Type II</th><th>Type III</th></tr>\n";
+    for (size_t s = 0; s < report.sequences.size() && s < tracker.sequences.size(); ++s) {
+      const tracking::SequenceEvaluation& sequence = tracker.sequences[s];
+      const tracking::TypeErrors se = sequence.counts.Errors();
+      html << "<tr><td><a href=\"#seq-" << s << "\">" << Escape(report.sequences[s].name)
+           << "</a>" << (sequence.missing_results ? " <small>(no results file)</small>" : "")
+           << "</td><td>" << sequence.frames.Size() << "</td><td>"
+           << Percent(sequence.counts.Success()) << "</td><td>" << Percent(se.type1)
+           << "</td><td>" << Percent(se.type2) << "</td><td>" << Percent(se.type3)
+           << "</td></tr>\n";
+    }
+    html << "</table>\n</section>\n";
+  }
+}
+
 }  // namespace
+
+std::string TrackerAnchor(const std::string& tracker) {
+  static const char kHex[] = "0123456789abcdef";
+  std::string anchor = "tracker-";
+  for (const char c : tracker) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '-' || c == '.') {
+      anchor += c;
+    } else {
+      anchor += '_';
+      anchor += kHex[u >> 4];
+      anchor += kHex[u & 15];
+    }
+  }
+  return anchor;
+}
 
 void WriteHtmlReport(const tracking::EvalReport& report,
                      const std::filesystem::path& dir,
@@ -170,6 +213,7 @@ void WriteHtmlReport(const tracking::EvalReport& report,
   }
   html << "</div>\n";
   ErrorTableHtml(report, html);
+  TrackerSectionsHtml(report, html);
 
   html << "<h2>Sequences</h2>\n<table><tr><th>sequence</th><th>frames</th><th>categories</th>";
   for (const auto& tracker : report.trackers) html << "<th>" << Escape(tracker.name) << "</th>";

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "tracking/eval/eval_job.h"
 
@@ -17,10 +18,17 @@ struct HtmlReportOptions {
   bool Check() const { return plot_width > 0 && plot_height > 0 && max_sequence_plots >= 0; }
 };
 
+// The id of `tracker`'s section in index.html ("tracker-" and the name, each
+// character other than a letter, digit, '-' or '.' as "_" and two hex
+// digits): stable, unique per name, and safe in a URL fragment, so that
+// index.html#<anchor> opens that tracker's section.
+std::string TrackerAnchor(const std::string& tracker);
+
 // Writes DIR/index.html, one self-contained page (the plots are inline SVG)
 // with the category table, the success plots for all / occlusion /
 // no-occlusion sequences, the Type I/II/III charts, the long-term scores and
-// per-sequence tables with centre-error plots; and every plot again as
+// per-sequence tables with centre-error plots, and a section per tracker
+// (id TrackerAnchor(name)) with its scores on every sequence; and every plot again as
 // DIR/plots/<name>.png and .svg. Needs a QApplication (offscreen is enough).
 // Throws tracking::DataError naming a file that cannot be written.
 void WriteHtmlReport(const tracking::EvalReport& report,

@@ -30,6 +30,7 @@
 #include "tracking/trackers/depth_model.h"
 #include "tracking/trackers/tracker.h"
 #include "ui/annotation_controller.h"
+#include "ui/benchmark_runner.h"
 #include "ui/depth_histogram_panel.h"
 #include "ui/failure_inspector.h"
 #include "ui/frame_view.h"
@@ -61,6 +62,7 @@ MainWindow::MainWindow(QWidget* parent)
       log_(new LogPanel(this)),
       depth_panel_(new DepthHistogramPanel(this)),
       inspector_(new FailureInspector(controller_, view_, jobs_, this)),
+      benchmark_(new BenchmarkRunner(controller_, inspector_, jobs_, this)),
       keys_(new KeyMap(this)),
       timeline_(new TimelineStrip(this)),
       timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)),
@@ -149,6 +151,11 @@ MainWindow::MainWindow(QWidget* parent)
   connect(inspector_, &FailureInspector::jobStarted, this, &MainWindow::ShowJobProgress);
   connect(inspector_, &FailureInspector::failed, this, &MainWindow::ShowError);
   connect(inspector_, &FailureInspector::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+  connect(inspector_, &FailureInspector::openUrlRequested, benchmark_, &BenchmarkRunner::OpenUrl);
+  connect(benchmark_, &BenchmarkRunner::jobStarted, this, &MainWindow::ShowJobProgress);
+  connect(benchmark_, &BenchmarkRunner::failed, this, &MainWindow::ShowError);
+  connect(benchmark_, &BenchmarkRunner::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 10000); });
   connect(review_, &ReviewPanel::jobStarted, this, &MainWindow::ShowJobProgress);
   connect(review_, &ReviewPanel::failed, this, &MainWindow::ShowError);
@@ -315,6 +322,7 @@ void MainWindow::BuildActions() {
   }
   tracker->addSeparator();
   inspector_->BuildActions(view, navigate, tracker);
+  benchmark_->BuildActions(tracker);
   review_->BuildActions(annotate, view);
 
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));

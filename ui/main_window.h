@@ -8,6 +8,7 @@
 namespace rgbd::ui {
 
 class AnnotationController;
+class BenchmarkRunner;
 class DepthHistogramPanel;
 class FailureInspector;
 class FrameView;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   PointCloudView* pointCloudView() const { return point_cloud_; }
   JobRunner* jobs() const { return jobs_; }
   FailureInspector* inspector() const { return inspector_; }
+  BenchmarkRunner* benchmark() const { return benchmark_; }
 
   KeyMap* keyMap() const { return keys_; }
   TimelineStrip* timeline() const { return timeline_; }
@@ -95,6 +97,7 @@ class MainWindow : public QMainWindow {
   LogPanel* log_;
   DepthHistogramPanel* depth_panel_;
   FailureInspector* inspector_;
+  BenchmarkRunner* benchmark_;
 
   KeyMap* keys_;
   TimelineStrip* timeline_;

@@ -35,6 +35,24 @@ TEST(HtmlReportTest, OnePageWithTheTablesAndEveryPlotInline) {
   }
 }
 
+TEST(HtmlReportTest, EveryTrackerHasASectionWithAStableAnchor) {
+  EXPECT_EQ(TrackerAnchor("kcf"), "tracker-kcf");
+  EXPECT_EQ(TrackerAnchor("RGBD-Occ.2"), "tracker-RGBD-Occ.2");
+  EXPECT_EQ(TrackerAnchor("my tracker"), "tracker-my_20tracker");
+  EXPECT_EQ(TrackerAnchor("a_b"), "tracker-a_5fb");  // never the same as "a b" or "a/b"
+  EXPECT_NE(TrackerAnchor("a b"), TrackerAnchor("a_b"));
+  test::TempDir dir;
+  const tracking::EvalReport report = test::MakeSmallReport(dir.path());
+  const auto out = dir / "report";
+  WriteHtmlReport(report, out);
+  const std::string html = test::ReadFile(out / "index.html");
+  ASSERT_FALSE(report.trackers.empty());
+  for (const tracking::TrackerEvaluation& tracker : report.trackers) {
+    const std::string id = "<section id=\"" + TrackerAnchor(tracker.name) + "\">";
+    EXPECT_EQ(Count(html, id), 1) << id;
+  }
+}
+
 TEST(HtmlReportTest, AnUnwritableFolderIsAnErrorNamingIt) {
   test::TempDir dir;
   const tracking::EvalReport report = test::MakeSmallReport(dir.path());

@@ -2,6 +2,7 @@
 add_library(rgbd_tracking_eval
   evaluation.cc
   eval_job.cc
+  eval_staging.cc
   failure_spans.cc
 )
 target_link_libraries(rgbd_tracking_eval

@@ -1,6 +1,7 @@
 # One test binary per source file of tracking/eval/.
 foreach(name
     eval_job
+    eval_staging
     evaluation
     failure_spans
   )

@@ -1,0 +1,346 @@
+#include "ui/benchmark_runner.h"
+
+#include <QAction>
+#include <QDesktopServices>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QMenu>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tracking/core/logging.h"
+#include "tracking/eval/eval_job.h"
+#include "tracking/eval/eval_staging.h"
+#include "tracking/io/sequence.h"
+#include "ui/failure_inspector.h"
+#include "ui/html_report.h"
+#include "ui/job_runner.h"
+#include "ui/results_model.h"
+#include "ui/sequence_controller.h"
+
+namespace rgbd::ui {
+namespace {
+
+bool HasManifest(const QDir& dir) {
+  for (const char* name : {"manifest.json", "manifest.csv", "list.txt"}) {
+    if (QFileInfo(dir.filePath(name)).isFile()) return true;
+  }
+  return false;
+}
+
+// What the job hands back to the GUI thread.
+struct Outcome {
+  std::optional<tracking::EvalReport> report;
+  // The loaded results' names and the folder names they were staged under.
+  std::vector<std::pair<QString, std::string>> staged;
+};
+
+}  // namespace
+
+BenchmarkRunner::BenchmarkRunner(SequenceController* sequence,
+                                 FailureInspector* inspector,
+                                 JobRunner* jobs,
+                                 QMainWindow* window)
+    : QObject(window),
+      sequence_(sequence),
+      inspector_(inspector),
+      jobs_(jobs),
+      window_(window),
+      opener_([](const QUrl& url) { return QDesktopServices::openUrl(url); }) {}
+
+void BenchmarkRunner::BuildActions(QMenu* tracker) {
+  QAction* benchmark =
+      tracker->addAction(tr("&Benchmark…"), this, &BenchmarkRunner::ShowDialog);
+  benchmark->setObjectName("benchmarkAction");
+  benchmark->setShortcut(QKeySequence("Ctrl+B"));
+}
+
+bool BenchmarkRunner::OpenUrl(const QUrl& url) {
+  tracking::LogInfo("benchmark: opening " + url.toString().toStdString());
+  if (opener_ && opener_(url)) return true;
+  emit failed(
+      tr("Benchmark"),
+      tr("Could not open %1 (no browser?); open it by hand.").arg(url.toString()));
+  return false;
+}
+
+BenchmarkRunner::Request BenchmarkRunner::SuggestedRequest() const {
+  Request request;
+  if (sequence_->IsOpen()) {
+    QDir parent(sequence_->directory());
+    if (parent.cdUp() && HasManifest(parent)) request.dataset_dir = parent.absolutePath();
+  }
+  // RESDIR/<tracker>/<seq>.txt: the folder two up from a loaded file.
+  const ResultsModel* model = inspector_->model();
+  for (int i = 0; i < model->size() && request.results_dir.isEmpty(); ++i) {
+    const QFileInfo file(model->at(i).file);
+    if (model->at(i).file.isEmpty() || file.completeBaseName() != model->sequenceName())
+      continue;
+    QDir resdir = file.absoluteDir();
+    if (resdir.cdUp()) request.results_dir = resdir.absolutePath();
+  }
+  // A dataset without results (or results without a dataset) is not a
+  // benchmark: the loaded results are, then.
+  if (request.dataset_dir.isEmpty() || request.results_dir.isEmpty()) {
+    request.dataset_dir.clear();
+    request.results_dir.clear();
+  }
+  request.report_dir = DefaultReportDir();
+  return request;
+}
+
+QString BenchmarkRunner::DefaultReportDir() const {
+  const QString name = sequence_->IsOpen()
+                           ? QString::fromStdString(sequence_->sequence()->Info().name)
+                           : QStringLiteral("dataset");
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation))
+      .filePath("rgbdtrack-report-" + name);
+}
+
+bool BenchmarkRunner::Start(const Request& request) {
+  const QString title = tr("Benchmark");
+  const bool dataset_mode = !request.dataset_dir.isEmpty();
+  if (dataset_mode) {
+    if (request.results_dir.isEmpty()) {
+      emit failed(title,
+                  tr("Choose the results folder (RESDIR/<tracker>/<seq>.txt) for the "
+                     "dataset %1.")
+                      .arg(request.dataset_dir));
+      return false;
+    }
+    for (const QString& dir : {request.dataset_dir, request.results_dir}) {
+      if (!QFileInfo(dir).isDir()) {
+        emit failed(title, tr("%1: no such folder.").arg(dir));
+        return false;
+      }
+    }
+  } else {
+    if (!sequence_->IsOpen()) {
+      emit failed(title,
+                  tr("Open a sequence and load its results first, or choose a dataset "
+                     "and a results folder."));
+      return false;
+    }
+    if (inspector_->model()->empty()) {
+      emit failed(title,
+                  tr("No results loaded: File ▸ Load Results… or Tracker ▸ Run "
+                     "Tracker…, or choose a dataset and a results folder."));
+      return false;
+    }
+    if (inspector_->model()->truth().empty()) {
+      emit failed(title,
+                  tr("%1 has no ground truth to evaluate the results against.")
+                      .arg(sequence_->directory()));
+      return false;
+    }
+  }
+  const QString report_dir =
+      QFileInfo(request.report_dir.isEmpty() ? DefaultReportDir() : request.report_dir)
+          .absoluteFilePath();
+
+  tracking::EvalJobOptions options;
+  options.evaluation = inspector_->model()->options();
+  options.num_threads = 1;  // the GUI keeps a core
+  std::vector<tracking::StagedTracker> trackers;
+  std::vector<QString> names;
+  std::string sequence_name;
+  std::vector<std::string> categories;
+  std::vector<tracking::MaybeBox> truth;
+  std::filesystem::path staging;
+  if (dataset_mode) {
+    options.dataset_dir = request.dataset_dir.toStdString();
+    options.results_dir = request.results_dir.toStdString();
+  } else {
+    // A copy of what is loaded (boxes only: the reading and scoring are the
+    // job's); staged in a fresh temporary folder that the job removes.
+    const ResultsModel* model = inspector_->model();
+    for (int i = 0; i < model->size(); ++i) {
+      trackers.push_back({model->at(i).name.toStdString(), model->at(i).results});
+      names.push_back(model->at(i).name);
+    }
+    const tracking::SequenceInfo& info = sequence_->sequence()->Info();
+    sequence_name = info.name;
+    categories = info.categories;
+    truth = model->truth();
+    QTemporaryDir temp(QDir::temp().filePath("rgbdtrack-benchmark-XXXXXX"));
+    if (!temp.isValid()) {
+      emit failed(title,
+                  tr("Cannot create a temporary folder in %1.").arg(QDir::tempPath()));
+      return false;
+    }
+    temp.setAutoRemove(false);
+    staging = temp.path().toStdString();
+  }
+
+  auto outcome = std::make_shared<Outcome>();
+  JobRunner::Job job = [options,
+                        trackers = std::move(trackers),
+                        names,
+                        sequence_name,
+                        categories = std::move(categories),
+                        truth = std::move(truth),
+                        staging,
+                        outcome](const tracking::ProgressCallback& progress) mutable {
+    struct Cleanup {
+      std::filesystem::path dir;
+      ~Cleanup() {
+        std::error_code ignored;
+        if (!dir.empty()) std::filesystem::remove_all(dir, ignored);
+      }
+    } cleanup{staging};
+    if (!staging.empty()) {
+      const tracking::StagedEvaluation staged = tracking::StageSequenceEvaluation(
+          staging, sequence_name, categories, truth, trackers);
+      options.dataset_dir = staged.dataset_dir;
+      options.results_dir = staged.results_dir;
+      options.trackers = staged.tracker_names;
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        outcome->staged.push_back({names[i], staged.tracker_names[i]});
+      }
+    }
+    outcome->report = tracking::EvalJob(options).Run(progress);
+  };
+
+  const QString what =
+      dataset_mode
+          ? tr("dataset %1 with the results in %2")
+                .arg(request.dataset_dir, request.results_dir)
+          : tr("the %n loaded result(s) on %1", "", static_cast<int>(names.size()))
+                .arg(QString::fromStdString(sequence_name));
+  QString busy;
+  const bool started = jobs_->StartIfIdle(
+      tr("benchmark"),
+      std::move(job),
+      this,
+      [this, outcome, report_dir, title](bool ok, bool cancelled, const QString& error) {
+        if (!error.isEmpty()) {
+          tracking::LogError("benchmark: " + error.toStdString());
+          emit failed(title, tr("The benchmark failed: %1").arg(error));
+          return;
+        }
+        if (cancelled || !ok || !outcome->report) {
+          emit message(tr("Benchmark: cancelled."));
+          return;
+        }
+        // Qt Charts draws the plots with the application's style and fonts,
+        // which belong to the GUI thread: the report is written here, from
+        // the scores the job computed.
+        const std::filesystem::path dir = report_dir.toStdString();
+        try {
+          WriteHtmlReport(*outcome->report, dir);
+        } catch (const std::exception& e) {
+          tracking::LogError(std::string("benchmark: ") + e.what());
+          emit failed(
+              title,
+              tr("Could not write the report: %1").arg(QString::fromUtf8(e.what())));
+          return;
+        }
+        report_index_ = QDir(report_dir).filePath("index.html");
+        QHash<QString, QString> anchors;
+        for (const tracking::TrackerEvaluation& t : outcome->report->trackers) {
+          anchors.insert(QString::fromStdString(t.name),
+                         QString::fromStdString(TrackerAnchor(t.name)));
+        }
+        for (const auto& [name, staged] : outcome->staged) {
+          anchors.insert(name, QString::fromStdString(TrackerAnchor(staged)));
+        }
+        inspector_->SetReport(report_index_, anchors);
+        tracking::LogInfo(
+            "benchmark: wrote the report " + report_index_.toStdString() + " (" +
+            std::to_string(outcome->report->trackers.size()) + " trackers, " +
+            std::to_string(outcome->report->sequences.size()) + " sequences)");
+        emit message(tr("Benchmark report: %1").arg(report_index_));
+        emit reportWritten(report_index_);
+        OpenUrl(QUrl::fromLocalFile(report_index_));
+      },
+      &busy);
+  if (!started) {
+    std::error_code ignored;
+    if (!staging.empty()) std::filesystem::remove_all(staging, ignored);
+    emit failed(title, busy);
+    return false;
+  }
+  tracking::LogInfo("benchmark: evaluating " + what.toStdString() +
+                    "; the report goes to " + report_dir.toStdString());
+  emit jobStarted(tr("Benchmarking %1…").arg(what));
+  return true;
+}
+
+void BenchmarkRunner::ShowDialog() {
+  const Request suggested = SuggestedRequest();
+  QDialog dialog(window_);
+  dialog.setObjectName("benchmarkDialog");
+  dialog.setWindowTitle(tr("Benchmark"));
+  const auto folder_row = [&dialog](const QString& object_name,
+                                    const QString& text,
+                                    const QString& placeholder,
+                                    const QString& caption) {
+    auto* edit = new QLineEdit(text, &dialog);
+    edit->setObjectName(object_name);
+    edit->setPlaceholderText(placeholder);
+    edit->setMinimumWidth(420);
+    auto* browse = new QToolButton(&dialog);
+    browse->setText(tr("…"));
+    QObject::connect(browse, &QToolButton::clicked, &dialog, [&dialog, edit, caption] {
+      const QString dir =
+          QFileDialog::getExistingDirectory(&dialog, caption, edit->text());
+      if (!dir.isEmpty()) edit->setText(dir);
+    });
+    auto* row = new QHBoxLayout;
+    row->addWidget(edit, 1);
+    row->addWidget(browse);
+    return std::make_pair(edit, row);
+  };
+  auto [dataset, dataset_row] =
+      folder_row("benchmarkDataset",
+                 suggested.dataset_dir,
+                 tr("empty: the loaded results on the open sequence"),
+                 tr("Dataset folder (DIR/<seq>/ and a manifest)"));
+  auto [results, results_row] =
+      folder_row("benchmarkResults",
+                 suggested.results_dir,
+                 tr("RESDIR/<tracker>/<seq>.txt"),
+                 tr("Results folder (RESDIR/<tracker>/<seq>.txt)"));
+  auto [report, report_row] = folder_row("benchmarkReport",
+                                         suggested.report_dir,
+                                         QString(),
+                                         tr("Write the HTML report into"));
+  auto* form = new QFormLayout;
+  form->addRow(tr("Dataset"), dataset_row);
+  form->addRow(tr("Results"), results_row);
+  form->addRow(tr("Report folder"), report_row);
+  auto* note =
+      new QLabel(tr("Evaluates as <tt>rgbdtrack eval</tt> does, with the Failures "
+                    "dock's threshold, and opens the HTML report. Leave the dataset "
+                    "empty to evaluate the results loaded over the open sequence."),
+                 &dialog);
+  note->setWordWrap(true);
+  auto* buttons =
+      new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  auto* layout = new QVBoxLayout(&dialog);
+  layout->addLayout(form);
+  layout->addWidget(note);
+  layout->addWidget(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  Start({dataset->text().trimmed(), results->text().trimmed(), report->text().trimmed()});
+}
+
+}  // namespace rgbd::ui
