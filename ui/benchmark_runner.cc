@@ -15,6 +15,7 @@
 #include <QMenu>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <filesystem>
@@ -52,6 +53,13 @@ struct Outcome {
 };
 
 }  // namespace
+
+struct BenchmarkRunner::Writing {
+  tracking::EvalReport report;
+  std::unique_ptr<HtmlReportWriter> writer;  // refers to `report`
+  std::vector<std::pair<QString, std::string>> staged;
+  QString report_dir;
+};
 
 BenchmarkRunner::BenchmarkRunner(SequenceController* sequence,
                                  FailureInspector* inspector,
@@ -115,6 +123,10 @@ QString BenchmarkRunner::DefaultReportDir() const {
 
 bool BenchmarkRunner::Start(const Request& request) {
   const QString title = tr("Benchmark");
+  if (writing_) {
+    emit failed(title, tr("The last benchmark report is still being written."));
+    return false;
+  }
   const bool dataset_mode = !request.dataset_dir.isEmpty();
   if (dataset_mode) {
     if (request.results_dir.isEmpty()) {
@@ -239,35 +251,21 @@ bool BenchmarkRunner::Start(const Request& request) {
           return;
         }
         // Qt Charts draws the plots with the application's style and fonts,
-        // which belong to the GUI thread: the report is written here, from
-        // the scores the job computed.
-        const std::filesystem::path dir = report_dir.toStdString();
+        // which belong to the GUI thread: one plot a turn of the event loop.
+        auto writing = std::make_shared<Writing>();
+        writing->report = std::move(*outcome->report);
+        writing->staged = std::move(outcome->staged);
+        writing->report_dir = report_dir;
         try {
-          WriteHtmlReport(*outcome->report, dir);
+          writing->writer = std::make_unique<HtmlReportWriter>(
+              writing->report, std::filesystem::path(report_dir.toStdString()));
         } catch (const std::exception& e) {
           tracking::LogError(std::string("benchmark: ") + e.what());
-          emit failed(
-              title,
-              tr("Could not write the report: %1").arg(QString::fromUtf8(e.what())));
+          emit failed(title, tr("Could not write the report: %1").arg(QString::fromUtf8(e.what())));
           return;
         }
-        report_index_ = QDir(report_dir).filePath("index.html");
-        QHash<QString, QString> anchors;
-        for (const tracking::TrackerEvaluation& t : outcome->report->trackers) {
-          anchors.insert(QString::fromStdString(t.name),
-                         QString::fromStdString(TrackerAnchor(t.name)));
-        }
-        for (const auto& [name, staged] : outcome->staged) {
-          anchors.insert(name, QString::fromStdString(TrackerAnchor(staged)));
-        }
-        inspector_->SetReport(report_index_, anchors);
-        tracking::LogInfo(
-            "benchmark: wrote the report " + report_index_.toStdString() + " (" +
-            std::to_string(outcome->report->trackers.size()) + " trackers, " +
-            std::to_string(outcome->report->sequences.size()) + " sequences)");
-        emit message(tr("Benchmark report: %1").arg(report_index_));
-        emit reportWritten(report_index_);
-        OpenUrl(QUrl::fromLocalFile(report_index_));
+        writing_ = true;
+        WriteNextStep(writing);
       },
       &busy);
   if (!started) {
@@ -280,6 +278,42 @@ bool BenchmarkRunner::Start(const Request& request) {
                     "; the report goes to " + report_dir.toStdString());
   emit jobStarted(tr("Benchmarking %1…").arg(what));
   return true;
+}
+
+void BenchmarkRunner::WriteNextStep(const std::shared_ptr<Writing>& writing) {
+  bool more = false;
+  try {
+    more = writing->writer->Step();
+  } catch (const std::exception& e) {
+    writing_ = false;
+    tracking::LogError(std::string("benchmark: ") + e.what());
+    emit failed(tr("Benchmark"),
+                tr("Could not write the report: %1").arg(QString::fromUtf8(e.what())));
+    return;
+  }
+  if (more) {
+    emit message(tr("Writing the report: step %1 of %2…")
+                     .arg(writing->writer->done() + 1)
+                     .arg(writing->writer->steps()));
+    QTimer::singleShot(0, this, [this, writing] { WriteNextStep(writing); });
+    return;
+  }
+  writing_ = false;
+  report_index_ = QDir(writing->report_dir).filePath("index.html");
+  QHash<QString, QString> anchors;
+  for (const tracking::TrackerEvaluation& t : writing->report.trackers) {
+    anchors.insert(QString::fromStdString(t.name), QString::fromStdString(TrackerAnchor(t.name)));
+  }
+  for (const auto& [name, staged] : writing->staged) {
+    anchors.insert(name, QString::fromStdString(TrackerAnchor(staged)));
+  }
+  inspector_->SetReport(report_index_, anchors);
+  tracking::LogInfo("benchmark: wrote the report " + report_index_.toStdString() + " (" +
+                    std::to_string(writing->report.trackers.size()) + " trackers, " +
+                    std::to_string(writing->report.sequences.size()) + " sequences)");
+  emit message(tr("Benchmark report: %1").arg(report_index_));
+  emit reportWritten(report_index_);
+  OpenUrl(QUrl::fromLocalFile(report_index_));
 }
 
 void BenchmarkRunner::ShowDialog() {

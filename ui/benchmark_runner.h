@@ -5,6 +5,7 @@
 #include <QString>
 #include <QUrl>
 #include <functional>
+#include <memory>
 
 class QMainWindow;
 class QMenu;
@@ -63,6 +64,8 @@ class BenchmarkRunner : public QObject {
   QString DefaultReportDir() const;
   // The index.html of the last report written; empty before.
   const QString& reportIndex() const { return report_index_; }
+  // The report's plots are being drawn (between events, after the job).
+  bool writing() const { return writing_; }
 
  signals:
   void jobStarted(const QString& text);
@@ -72,7 +75,12 @@ class BenchmarkRunner : public QObject {
   void reportWritten(const QString& index_html);
 
  private:
+  struct Writing;
   void ShowDialog();
+  // Draws the next plot of the report and comes back for the next one on
+  // the next turn of the event loop, so that the window stays live; the
+  // last step writes index.html and opens it.
+  void WriteNextStep(const std::shared_ptr<Writing>& writing);
 
   SequenceController* sequence_;
   FailureInspector* inspector_;
@@ -80,6 +88,7 @@ class BenchmarkRunner : public QObject {
   QMainWindow* window_;
   UrlOpener opener_;
   QString report_index_;
+  bool writing_ = false;
 };
 
 }  // namespace rgbd::ui

@@ -5,6 +5,7 @@
 #include <QtCharts/QChart>
 #include <cctype>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "tracking/core/data_error.h"
@@ -55,6 +56,8 @@ std::string Fixed(double value, int digits) {
   return out.str();
 }
 
+}  // namespace
+
 // Writes the chart as PNG and SVG under plots/ and returns the SVG, to be
 // inlined in the page.
 class PlotWriter {
@@ -82,6 +85,8 @@ class PlotWriter {
   std::filesystem::path dir_;
   QSize size_;
 };
+
+namespace {
 
 void CategoryTableHtml(const tracking::EvalReport& report, std::ostringstream& html) {
   const tracking::CategoryTable& table = report.table;
@@ -170,12 +175,12 @@ std::string TrackerAnchor(const std::string& tracker) {
   return anchor;
 }
 
-void WriteHtmlReport(const tracking::EvalReport& report,
-                     const std::filesystem::path& dir,
-                     const HtmlReportOptions& options) {
+HtmlReportWriter::HtmlReportWriter(const tracking::EvalReport& report,
+                                   std::filesystem::path dir, const HtmlReportOptions& options)
+    : report_(report), dir_(std::move(dir)) {
   if (!options.Check()) throw std::invalid_argument("HtmlReportOptions: bad plot size");
-  PlotWriter plots(dir / "plots", options);
-  std::ostringstream html;
+  plots_ = std::make_unique<PlotWriter>(dir_ / "plots", options);
+  std::ostringstream& html = *html_;
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>rgbdtrack "
           "evaluation</title>\n<style>body{font-family:sans-serif;margin:24px;max-width:1400px}"
           "table{border-collapse:collapse;margin:8px 0 24px}td,th{border:1px solid #ccc;"
@@ -193,53 +198,85 @@ void WriteHtmlReport(const tracking::EvalReport& report,
        << "; r<sub>i</sub> = 1 where neither box exists and &minus;1 where only one does.</p>\n";
   CategoryTableHtml(report, html);
 
+  // One plot a step, in the page's order; the text between them goes with
+  // the plot after it (or the last step).
   html << "<h2>Success plots</h2>\n<div class=plots>\n";
-  for (ReportSubset subset :
-       {ReportSubset::kNoOcclusion, ReportSubset::kOcclusion, ReportSubset::kAll}) {
-    auto chart = MakeSuccessPlot(report, subset);
-    std::string name = std::string("success_") + ToString(subset);
-    for (char& c : name) c = c == ' ' ? '_' : c;
-    html << plots.Write(*chart, name) << "\n";
+  const ReportSubset kSubsets[] = {ReportSubset::kNoOcclusion, ReportSubset::kOcclusion,
+                                   ReportSubset::kAll};
+  for (ReportSubset subset : kSubsets) {
+    steps_.push_back([this, subset] {
+      auto chart = MakeSuccessPlot(report_, subset);
+      std::string name = std::string("success_") + ToString(subset);
+      for (char& c : name) c = c == ' ' ? '_' : c;
+      *html_ << plots_->Write(*chart, name) << "\n";
+    });
   }
-  html << "</div>\n<h2>Error types</h2>\n<p>Type I: the tracker's box is far from the "
-          "visible target (r<sub>i</sub> below the threshold); Type II: a box while the target "
-          "is invisible; Type III: no box while the target is visible.</p>\n<div class=plots>\n";
-  for (ReportSubset subset :
-       {ReportSubset::kNoOcclusion, ReportSubset::kOcclusion, ReportSubset::kAll}) {
-    auto chart = MakeTypeErrorChart(report, subset);
-    std::string name = std::string("type_errors_") + ToString(subset);
-    for (char& c : name) c = c == ' ' ? '_' : c;
-    html << plots.Write(*chart, name) << "\n";
+  for (ReportSubset subset : kSubsets) {
+    steps_.push_back([this, subset] {
+      if (subset == ReportSubset::kNoOcclusion) {
+        *html_ << "</div>\n<h2>Error types</h2>\n<p>Type I: the tracker's box is far from the "
+                  "visible target (r<sub>i</sub> below the threshold); Type II: a box while the "
+                  "target is invisible; Type III: no box while the target is visible.</p>\n"
+                  "<div class=plots>\n";
+      }
+      auto chart = MakeTypeErrorChart(report_, subset);
+      std::string name = std::string("type_errors_") + ToString(subset);
+      for (char& c : name) c = c == ' ' ? '_' : c;
+      *html_ << plots_->Write(*chart, name) << "\n";
+    });
   }
-  html << "</div>\n";
-  ErrorTableHtml(report, html);
-  TrackerSectionsHtml(report, html);
-
-  html << "<h2>Sequences</h2>\n<table><tr><th>sequence</th><th>frames</th><th>categories</th>";
-  for (const auto& tracker : report.trackers) html << "<th>" << Escape(tracker.name) << "</th>";
-  html << "</tr>\n";
-  for (size_t s = 0; s < report.sequences.size(); ++s) {
-    const tracking::EvalSequence& sequence = report.sequences[s];
-    const int frames =
-        report.trackers.empty() ? 0 : report.trackers.front().sequences[s].frames.Size();
-    html << "<tr><td><a href=\"#seq-" << s << "\">" << Escape(sequence.name) << "</a></td><td>"
-         << frames << "</td><td>";
-    for (const auto& c : sequence.categories) html << Escape(c) << " ";
-    html << "</td>";
-    for (const auto& tracker : report.trackers) {
-      html << "<td>" << Percent(tracker.sequences[s].counts.Success()) << "</td>";
+  steps_.push_back([this] {
+    const tracking::EvalReport& r = report_;
+    std::ostringstream& out = *html_;
+    out << "</div>\n";
+    ErrorTableHtml(r, out);
+    TrackerSectionsHtml(r, out);
+    out << "<h2>Sequences</h2>\n<table><tr><th>sequence</th><th>frames</th><th>categories</th>";
+    for (const auto& tracker : r.trackers) out << "<th>" << Escape(tracker.name) << "</th>";
+    out << "</tr>\n";
+    for (size_t s = 0; s < r.sequences.size(); ++s) {
+      const tracking::EvalSequence& sequence = r.sequences[s];
+      const int frames =
+          r.trackers.empty() ? 0 : r.trackers.front().sequences[s].frames.Size();
+      out << "<tr><td><a href=\"#seq-" << s << "\">" << Escape(sequence.name) << "</a></td><td>"
+           << frames << "</td><td>";
+      for (const auto& c : sequence.categories) out << Escape(c) << " ";
+      out << "</td>";
+      for (const auto& tracker : r.trackers) {
+        out << "<td>" << Percent(tracker.sequences[s].counts.Success()) << "</td>";
+      }
+      out << "</tr>\n";
     }
-    html << "</tr>\n";
-  }
-  html << "</table>\n<div class=plots>\n";
-  const int plotted = std::min(static_cast<int>(report.sequences.size()), options.max_sequence_plots);
+    out << "</table>\n<div class=plots>\n";
+  });
+  const int plotted =
+      std::min(static_cast<int>(report.sequences.size()), options.max_sequence_plots);
   for (int s = 0; s < plotted; ++s) {
-    auto chart = MakeCenterErrorChart(report, s);
-    html << "<div id=\"seq-" << s << "\">"
-         << plots.Write(*chart, "center_error_" + report.sequences[s].name) << "</div>\n";
+    steps_.push_back([this, s] {
+      auto chart = MakeCenterErrorChart(report_, s);
+      *html_ << "<div id=\"seq-" << s << "\">"
+             << plots_->Write(*chart, "center_error_" + report_.sequences[s].name) << "</div>\n";
+    });
   }
-  html << "</div>\n</body></html>\n";
-  tracking::WriteFileAtomically(dir / "index.html", html.str());
+  steps_.push_back([this] {
+    *html_ << "</div>\n</body></html>\n";
+    tracking::WriteFileAtomically(dir_ / "index.html", html_->str());
+  });
+}
+
+HtmlReportWriter::~HtmlReportWriter() = default;
+
+bool HtmlReportWriter::Step() {
+  if (done_ < steps()) steps_[done_++]();
+  return done_ < steps();
+}
+
+void WriteHtmlReport(const tracking::EvalReport& report,
+                     const std::filesystem::path& dir,
+                     const HtmlReportOptions& options) {
+  HtmlReportWriter writer(report, dir, options);
+  while (writer.Step()) {
+  }
 }
 
 }  // namespace rgbd::ui

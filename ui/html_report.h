@@ -1,7 +1,11 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "tracking/eval/eval_job.h"
 
@@ -34,5 +38,33 @@ std::string TrackerAnchor(const std::string& tracker);
 void WriteHtmlReport(const tracking::EvalReport& report,
                      const std::filesystem::path& dir,
                      const HtmlReportOptions& options = {});
+
+class PlotWriter;
+
+// WriteHtmlReport in steps of one plot each (the page is written by the
+// last), for a GUI that draws the plots on its own thread between events.
+// Keeps a reference to `report`, which must outlive it. Step() and the
+// constructor throw as WriteHtmlReport does.
+class HtmlReportWriter {
+ public:
+  HtmlReportWriter(const tracking::EvalReport& report, std::filesystem::path dir,
+                   const HtmlReportOptions& options = {});
+  ~HtmlReportWriter();
+  HtmlReportWriter(const HtmlReportWriter&) = delete;
+  HtmlReportWriter& operator=(const HtmlReportWriter&) = delete;
+
+  // Does the next step; false once index.html is written.
+  bool Step();
+  int steps() const { return static_cast<int>(steps_.size()); }
+  int done() const { return done_; }
+
+ private:
+  const tracking::EvalReport& report_;
+  std::filesystem::path dir_;
+  std::unique_ptr<PlotWriter> plots_;
+  std::unique_ptr<std::ostringstream> html_ = std::make_unique<std::ostringstream>();
+  std::vector<std::function<void()>> steps_;
+  int done_ = 0;
+};
 
 }  // namespace rgbd::ui

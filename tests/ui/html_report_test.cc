@@ -53,6 +53,26 @@ TEST(HtmlReportTest, EveryTrackerHasASectionWithAStableAnchor) {
   }
 }
 
+TEST(HtmlReportTest, TheWriterInStepsWritesTheSamePageAtItsLastStep) {
+  test::TempDir dir;
+  const tracking::EvalReport report = test::MakeSmallReport(dir.path());
+  WriteHtmlReport(report, dir / "whole");
+  HtmlReportWriter writer(report, dir / "steps");
+  // 3 success plots, 3 error-type charts, the tables, a centre-error plot
+  // per sequence, the page.
+  EXPECT_EQ(writer.steps(), 3 + 3 + 1 + static_cast<int>(report.sequences.size()) + 1);
+  int steps = 0;
+  while (writer.Step()) {
+    ++steps;
+    EXPECT_FALSE(std::filesystem::exists(dir / "steps" / "index.html")) << steps;
+  }
+  EXPECT_EQ(steps + 1, writer.steps());
+  EXPECT_EQ(writer.done(), writer.steps());
+  EXPECT_FALSE(writer.Step());  // nothing more
+  EXPECT_EQ(test::ReadFile(dir / "steps" / "index.html"),
+            test::ReadFile(dir / "whole" / "index.html"));
+}
+
 TEST(HtmlReportTest, AnUnwritableFolderIsAnErrorNamingIt) {
   test::TempDir dir;
   const tracking::EvalReport report = test::MakeSmallReport(dir.path());
