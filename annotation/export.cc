@@ -310,9 +310,82 @@ AnnotationTrack ImportGot10k(const path& dir, const ImportOptions& options) {
 }
 
 path MotFile(const path& dir) { return dir / "gt" / "gt.txt"; }
+path MotSeqInfo(const path& dir) { return dir / "seqinfo.ini"; }
+
+// A seqinfo.ini line's key, when it is a "key=value" line.
+std::string IniKey(const std::string& line) {
+  const std::size_t eq = line.find('=');
+  if (eq == std::string::npos) return "";
+  std::string key = tracking::Trim(line.substr(0, eq));
+  std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) {
+    return std::tolower(c);
+  });
+  return key;
+}
+
+// seqinfo.ini's seqLength (MOTChallenge: the sequence's frames, so that
+// absent frames after the last row are not lost); none without the file or
+// the key. Throws DataError(file, line) for a value that is not a whole
+// number from 0 to kMaxTrackLength.
+std::optional<int> ReadMotSeqLength(const path& file) {
+  tracking::RequireFileIfPresent(file);
+  if (!tracking::IsFile(file)) return std::nullopt;
+  std::optional<int> length;
+  for (const tracking::NumberedLine& line : tracking::ReadDataLines(file)) {
+    if (IniKey(line.text) != "seqlength") continue;
+    const std::string value = tracking::Trim(line.text.substr(line.text.find('=') + 1));
+    const bool digits = !value.empty() && value.size() <= 9 &&
+                        std::all_of(value.begin(), value.end(),
+                                    [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits || std::stoi(value) > kMaxTrackLength) {
+      throw DataError(file.string(), line.number,
+                      "seqLength is a whole number of frames from 0 to " +
+                          std::to_string(kMaxTrackLength));
+    }
+    length = std::stoi(value);
+  }
+  return length;
+}
+
+// Writes seqLength into seqinfo.ini: into the file that is there (a MOT
+// sequence folder's, with its imDir, frameRate, ...), replacing its
+// seqLength or adding one under [Sequence]; else a new file with the name
+// and the length.
+void WriteMotSeqInfo(const path& dir, const std::string& name, std::size_t length) {
+  const path file = MotSeqInfo(dir);
+  const std::string entry = "seqLength=" + std::to_string(length);
+  tracking::RequireFileIfPresent(file);
+  if (!tracking::IsFile(file)) {
+    tracking::WriteFileAtomically(file, "[Sequence]\nname=" + name + "\n" + entry + "\n");
+    return;
+  }
+  std::vector<std::string> lines = tracking::ReadLines(file);
+  bool replaced = false;
+  for (std::string& line : lines) {
+    if (IniKey(line) == "seqlength") {
+      line = entry;
+      replaced = true;
+    }
+  }
+  if (!replaced) {
+    const auto section = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+      return tracking::Trim(l) == "[Sequence]";
+    });
+    if (section == lines.end()) {
+      lines.push_back("[Sequence]");
+      lines.push_back(entry);
+    } else {
+      lines.insert(section + 1, entry);
+    }
+  }
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  tracking::WriteFileAtomically(file, text);
+}
 
 std::vector<path> ExportMot(const std::vector<FrameAnnotation>& frames,
                             const path& dir,
+                            const std::string& name,
                             const ExportOptions& options) {
   std::string text;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -338,7 +411,8 @@ std::vector<path> ExportMot(const std::vector<FrameAnnotation>& frames,
   if (ec)
     throw DataError((dir / "gt").string(), "cannot create the folder: " + ec.message());
   tracking::WriteFileAtomically(MotFile(dir), text);
-  return {MotFile(dir)};
+  WriteMotSeqInfo(dir, name, frames.size());
+  return {MotFile(dir), MotSeqInfo(dir)};
 }
 
 // MOT rows of one object: frame (1-based) -> frame annotation.
@@ -388,13 +462,16 @@ AnnotationTrack ImportMot(const path& dir, const ImportOptions& options) {
   const path file = MotFile(dir);
   const std::map<int, FrameAnnotation> rows = ReadMotRows(file, options.mot_id);
   const int last = rows.empty() ? 0 : rows.rbegin()->first;
-  // Frames without a row are absent, up to the end of the sequence.
-  const int count = std::max(last, options.length);
+  // The sequence's length: given, else seqinfo.ini's seqLength, else the
+  // last row's frame. Frames without a row are absent, up to its end.
+  const int length =
+      options.length >= 0 ? options.length : ReadMotSeqLength(MotSeqInfo(dir)).value_or(-1);
+  const int count = std::max(last, length);
   std::vector<FrameAnnotation> frames(
       static_cast<std::size_t>(count),
       ImportedFrame(std::nullopt, Visibility::kVisible, Visibility::kFullyOccluded));
   for (const auto& [frame, annotation] : rows) frames[frame - 1] = annotation;
-  return ToTrack(frames, options.length, file);
+  return ToTrack(frames, length, file);
 }
 
 std::vector<path> ExportCsv(const std::vector<FrameAnnotation>& frames,
@@ -522,7 +599,7 @@ std::vector<path> GroundTruthFiles(GroundTruthFormat format,
     case GroundTruthFormat::kGot10k:
       return {dir / "groundtruth.txt", dir / kGotAbsence, dir / kGotCover};
     case GroundTruthFormat::kMot:
-      return {MotFile(dir)};
+      return {MotFile(dir), MotSeqInfo(dir)};
     case GroundTruthFormat::kCsv:
       return {dir / (name + ".csv")};
   }
@@ -566,7 +643,7 @@ std::vector<path> ExportGroundTruth(const AnnotationTrack& track,
     case GroundTruthFormat::kGot10k:
       return ExportGot10k(frames, dir);
     case GroundTruthFormat::kMot:
-      return ExportMot(frames, dir, options);
+      return ExportMot(frames, dir, name, options);
     case GroundTruthFormat::kCsv:
       return ExportCsv(frames, dir, name);
   }

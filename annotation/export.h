@@ -24,7 +24,10 @@ namespace rgbd::annotation {
 //         partly occluded frame).
 // kMot    gt/gt.txt: "frame,id,x,y,w,h,conf,class,visibility" with 1-based
 //         frames, only the frames with a box; visibility 1 for a visible
-//         frame and kMotPartlyOccludedVisibility for a partly occluded one.
+//         frame and kMotPartlyOccludedVisibility for a partly occluded one;
+//         and seqinfo.ini's seqLength (the sequence's frames, so that absent
+//         frames after the last box are kept; an existing seqinfo.ini keeps
+//         its other keys). Import takes the length from there unless given.
 // kCsv    <name>.csv with the header "frame,x,y,w,h,visibility,provenance,
 //         keyframe,confidence": every frame (0-based), nothing lost; NaN for
 //         no box and no confidence, the words of annotation_io.h for the

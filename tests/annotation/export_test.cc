@@ -244,6 +244,50 @@ TEST(ExportTest, MotImportReadsOneObjectAndFillsFramesWithoutARow) {
   EXPECT_EQ(*track.At(3).box, (Box{52, 50, 5, 5}));
 }
 
+// seqinfo.ini's seqLength: the sample's last frame (7 of 7) has no box, so
+// gt.txt alone would give 6 frames; the export's seqinfo.ini keeps the 7th.
+TEST(ExportTest, MotSeqInfoKeepsTheAbsentFramesAfterTheLastBox) {
+  test::TempDir dir;
+  const AnnotationTrack track = SampleTrack();
+  ASSERT_EQ(track.Length(), 7);
+  ASSERT_FALSE(track.At(6).box);
+  const auto files = ExportGroundTruth(track, GroundTruthFormat::kMot, dir / "seq");
+  EXPECT_EQ(files, GroundTruthFiles(GroundTruthFormat::kMot, dir / "seq"));
+  EXPECT_EQ(Read(dir / "seq" / "seqinfo.ini"), "[Sequence]\nname=seq\nseqLength=7\n");
+  const AnnotationTrack back = ImportGroundTruth(GroundTruthFormat::kMot, dir / "seq");
+  ASSERT_EQ(back.Length(), 7);
+  EXPECT_FALSE(back.At(6).box);
+  std::filesystem::remove(dir / "seq" / "seqinfo.ini");
+  EXPECT_EQ(ImportGroundTruth(GroundTruthFormat::kMot, dir / "seq").Length(), 6);
+
+  // A MOT sequence folder's own seqinfo.ini keeps its other keys; its
+  // seqLength is replaced (or added under [Sequence]).
+  const std::string mot = "[Sequence]\nname=MOT17-02\nimDir=img1\nframeRate=30\n"
+                          "seqLength=600\nimWidth=1920\n";
+  std::filesystem::create_directories(dir / "mot");
+  test::WriteFile(dir / "mot" / "seqinfo.ini", mot);
+  ExportGroundTruth(track, GroundTruthFormat::kMot, dir / "mot");
+  EXPECT_EQ(Read(dir / "mot" / "seqinfo.ini"),
+            "[Sequence]\nname=MOT17-02\nimDir=img1\nframeRate=30\nseqLength=7\n"
+            "imWidth=1920\n");
+  test::WriteFile(dir / "mot" / "seqinfo.ini", "[Sequence]\nimDir=img1\n");
+  ExportGroundTruth(track, GroundTruthFormat::kMot, dir / "mot");
+  EXPECT_EQ(Read(dir / "mot" / "seqinfo.ini"), "[Sequence]\nseqLength=7\nimDir=img1\n");
+
+  // A seqLength that is not a number of frames is refused with its line.
+  for (const char* bad : {"seqLength=abc", "seqLength=-3", "seqLength=99999999999",
+                          "seqLength=2e9"}) {
+    SCOPED_TRACE(bad);
+    test::WriteFile(dir / "mot" / "seqinfo.ini", std::string("[Sequence]\n") + bad + "\n");
+    try {
+      ImportGroundTruth(GroundTruthFormat::kMot, dir / "mot");
+      ADD_FAILURE() << "no error";
+    } catch (const DataError& e) {
+      EXPECT_NE(std::string(e.what()).find("seqinfo.ini:2"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // Writes `text` to `dir/relative` and returns the DataError importing throws.
 DataError ImportError(GroundTruthFormat format,
                       const test::TempDir& dir,

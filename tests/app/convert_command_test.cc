@@ -213,14 +213,23 @@ TEST_F(ConvertCommandTest, AnnotationFileKeepsWhatEachFormatCanSay) {
       EXPECT_EQ(read.At(i).provenance, Provenance::kManual) << "frame " << i;
     }
   }
-  // MOT's last frame has no row: without --length the track ends at frame 6
-  // (1-based), its last box.
-  const CommandRun run = Convert("--input " + (out_ / "mot" / "gt" / "gt.txt").string() +
-                                 " --from mot --to csv --out " +
-                                 (out_ / "mot_csv").string() + " --name seq");
+  // MOT's last frame has no row: seqinfo.ini's seqLength keeps it (7
+  // frames); without that file the track ends at frame 6 (1-based), its
+  // last box, unless --length says otherwise.
+  CommandRun run = Convert("--input " + (out_ / "mot" / "gt" / "gt.txt").string() +
+                           " --from mot --to csv --out " + (out_ / "mot_csv").string() +
+                           " --name seq");
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_EQ(annotation::ImportGroundTruth(
                 GroundTruthFormat::kCsv, out_ / "mot_csv", {-1, "seq"})
+                .Length(),
+            7);
+  fs::remove(out_ / "mot" / "seqinfo.ini");
+  run = Convert("--input " + (out_ / "mot" / "gt" / "gt.txt").string() +
+                " --from mot --to csv --out " + (out_ / "mot_csv6").string() + " --name seq");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_EQ(annotation::ImportGroundTruth(
+                GroundTruthFormat::kCsv, out_ / "mot_csv6", {-1, "seq"})
                 .Length(),
             6);
 }
