@@ -7,6 +7,7 @@ add_library(rgbd_ui
   benchmark_runner.cc
   depth_histogram_panel.cc
   failure_inspector.cc
+  form_dialog.cc
   failure_plot.cc
   frame_view.cc
   html_report.cc

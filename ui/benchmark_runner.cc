@@ -3,13 +3,11 @@
 #include <QAction>
 #include <QDesktopServices>
 #include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
@@ -17,7 +15,6 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
-#include <QVBoxLayout>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -30,6 +27,7 @@
 #include "tracking/eval/eval_staging.h"
 #include "tracking/io/sequence.h"
 #include "ui/failure_inspector.h"
+#include "ui/form_dialog.h"
 #include "ui/html_report.h"
 #include "ui/job_runner.h"
 #include "ui/results_model.h"
@@ -359,21 +357,12 @@ void BenchmarkRunner::ShowDialog() {
   form->addRow(tr("Dataset"), dataset_row);
   form->addRow(tr("Results"), results_row);
   form->addRow(tr("Report folder"), report_row);
-  auto* note =
-      new QLabel(tr("Evaluates as <tt>rgbdtrack eval</tt> does, with the Failures "
-                    "dock's threshold, and opens the HTML report. Leave the dataset "
-                    "empty to evaluate the results loaded over the open sequence."),
-                 &dialog);
-  note->setWordWrap(true);
-  auto* buttons =
-      new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  auto* layout = new QVBoxLayout(&dialog);
-  layout->addLayout(form);
-  layout->addWidget(note);
-  layout->addWidget(buttons);
-  if (dialog.exec() != QDialog::Accepted) return;
+  if (!ExecFormDialog(dialog, form,
+                      tr("Evaluates as <tt>rgbdtrack eval</tt> does, with the Failures "
+                         "dock's threshold, and opens the HTML report. Leave the dataset "
+                         "empty to evaluate the results loaded over the open sequence."))) {
+    return;
+  }
   Start({dataset->text().trimmed(), results->text().trimmed(), report->text().trimmed()});
 }
 

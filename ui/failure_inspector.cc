@@ -4,7 +4,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
-#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -26,6 +25,7 @@
 #include "tracking/trackers/track_job.h"
 #include "tracking/trackers/tracker.h"
 #include "ui/failure_plot.h"
+#include "ui/form_dialog.h"
 #include "ui/job_runner.h"
 #include "ui/results_model.h"
 #include "ui/sequence_controller.h"
@@ -582,18 +582,11 @@ void FailureInspector::ShowRunDialog() {
   auto* form = new QFormLayout;
   form->addRow(tr("Tracker"), names);
   form->addRow(tr("Save to"), save_row);
-  auto* note = new QLabel(tr("Runs from the sequence's initial box over every frame, then shows "
-                             "its results against the ground truth."),
-                          &dialog);
-  note->setWordWrap(true);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  auto* layout = new QVBoxLayout(&dialog);
-  layout->addLayout(form);
-  layout->addWidget(note);
-  layout->addWidget(buttons);
-  if (dialog.exec() != QDialog::Accepted) return;
+  if (!ExecFormDialog(dialog, form,
+                      tr("Runs from the sequence's initial box over every frame, then shows "
+                         "its results against the ground truth."))) {
+    return;
+  }
   RunTracker(names->currentText(), save->text().trimmed());
 }
 
