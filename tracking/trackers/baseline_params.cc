@@ -89,6 +89,10 @@ std::vector<BaselineParameter> MakeRegistry() {
                  "c_d below which a high O_i enters occlusion"),
       RGBD_PARAM(
           lost_confidence, 0.0, 1.0, "fused confidence below which no box is output"),
+      RGBD_PARAM(recover_sure_confidence,
+                 0.0,
+                 1.0,
+                 "c_d that recovers at the target's depth with little of it in view"),
       RGBD_PARAM(recover_min_area,
                  0.0,
                  1.5,

@@ -55,6 +55,7 @@ bool BaselineOptions::Check() const {
          depth_velocity_gain <= 1.0 && unit(depth_velocity_decay) && update_interval >= 1 &&
          unit(update_anchor_min_confidence) && unit(occlusion_enter) &&
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
+         recover_sure_confidence >= recover_min_confidence &&
          min_agreement_share > 0.0 && min_agreement_share <= 1.0 &&
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
          recovery_search_factor >= 1.0 && recovery_search_growth >= 0.0 &&
@@ -649,6 +650,15 @@ bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvi
   // The candidate's own depth: the target may have moved in depth while
   // hidden, but it is not the occluder.
   if (e.checked_depth && (!e.depth_valid || e.depth_change > 0.35 || e.at_occluder)) return false;
+  // A sure detection at the target's own depth is the target coming out
+  // from behind the occluder, however little of it shows yet and however
+  // much of the occluder's (loose) box it shares.
+  constexpr double kMinSureShare = 0.1;
+  if (e.detector >= options.recover_sure_confidence && e.checked_depth && e.depth_valid &&
+      e.depth_change < options.recover_overlap_waiver_depth_change &&
+      e.visible_share >= kMinSureShare) {
+    return true;
+  }
   if (e.visible_share < options.recover_min_area) return false;
   if (e.checked_depth && e.depth_valid &&
       e.depth_change < options.recover_overlap_waiver_depth_change) {

@@ -151,6 +151,18 @@ struct BaselineOptions {
   // 69.3 and 67.0 on the three.
   bool recover_depth_past_occluder = true;
   double recover_min_confidence = 0.45;
+  // A candidate with c_d at least recover_sure_confidence whose own depth
+  // is within recover_overlap_waiver_depth_change of the target's needs
+  // only a tenth of the target's area in view (not recover_min_area) and
+  // no bound on its occluder overlap. Session 15's trace of the tune
+  // split's 3,439 occluded frames: on 80 such a detection matched the
+  // truth (a target walking out from behind the occluder) and was refused,
+  // its own depth covering 15-23 % of the box (quartiles), mostly with the
+  // occluder's box still over it; on 62 only wrong ones were. Chosen
+  // on the tune split (odd / even seeds): 0.6 gave 72.4 % / 70.5 against
+  // 70.7 / 69.3 off (0.55: 72.5 / 70.3; 0.7: 71.3 / 70.3; 0.6 with no
+  // share floor 72.4 / 70.1).
+  double recover_sure_confidence = 0.6;
   // When the best candidate's c_d is below redetect_confidence the detector
   // also searches the wider region of the occlusion state around the box.
   double redetect_confidence = 0.4;

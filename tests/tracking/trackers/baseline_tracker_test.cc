@@ -370,7 +370,7 @@ TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
 // occluder's box (a loose box, or one left behind by a moving occluder).
 TEST(BaselineTrackerTest, RecoveryWaivesTheOccluderOverlapOnTheTargetsOwnDepth) {
   RecoveryEvidence e;
-  e.detector = 0.6;
+  e.detector = 0.55;  // above recover_min_confidence, below recover_sure_confidence
   e.checked_depth = true;
   e.depth_valid = true;
   e.visible_share = 0.8;
@@ -394,6 +394,39 @@ TEST(BaselineTrackerTest, RecoveryWaivesTheOccluderOverlapOnTheTargetsOwnDepth) 
   EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
   e.visible_share = 0.8;
   e.detector = 0.4;
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+}
+
+// A person walking out from behind an occluder (tune seed 67, frame 43):
+// the detector is sure (c_d 0.63) and the candidate's own depth is the
+// target's (4 % off), but only 15 % of the target's area shows at that
+// depth and the occluder's box still covers 72 % of it.
+TEST(BaselineTrackerTest, RecoveryTakesASureDetectionAtTheTargetsDepthWithLittleInView) {
+  RecoveryEvidence e;
+  e.detector = 0.63;
+  e.checked_depth = true;
+  e.depth_valid = true;
+  e.depth_change = 0.04;
+  e.visible_share = 0.15;
+  e.occluder_overlap = 0.72;
+  BaselineOptions options = BaselineVariant("rgbdocc");
+  EXPECT_TRUE(PassesHandSetRecoveryTest(options, e));
+  options.recover_sure_confidence = 1.0;  // the test before: too little in view
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  options = BaselineVariant("rgbdocc");
+  e.detector = 0.5;  // not sure: the visible-share bound holds
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.detector = 0.63;
+  e.depth_change = 0.2;  // not at the target's own depth
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.depth_change = 0.04;
+  e.at_occluder = true;  // at the occluder's depth: never
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.at_occluder = false;
+  e.visible_share = 0.05;  // a sliver: the occluder's edge
+  EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
+  e.visible_share = 0.15;
+  e.depth_valid = false;  // no depth to say it is the target's
   EXPECT_FALSE(PassesHandSetRecoveryTest(options, e));
 }
 
