@@ -11,5 +11,6 @@ add_library(rgbd_annotation
   review.cc
   depth_panel_data.cc
   projection_track.cc
+  projection_review.cc
 )
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

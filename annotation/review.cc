@@ -16,7 +16,10 @@ constexpr FlagKind kAllKinds[] = {FlagKind::kOverlapJump,
                                   FlagKind::kSizeSpike,
                                   FlagKind::kMissingDepth,
                                   FlagKind::kDepthDisagreement,
-                                  FlagKind::kInconsistent};
+                                  FlagKind::kInconsistent,
+                                  FlagKind::kProjectionDepth,
+                                  FlagKind::kFastCamera};
+static_assert(sizeof(kAllKinds) / sizeof(kAllKinds[0]) == kFlagKindCount);
 constexpr FlagStatus kAllStatuses[] = {
     FlagStatus::kOpen, FlagStatus::kResolved, FlagStatus::kDismissed};
 
@@ -116,6 +119,10 @@ const char* ToString(FlagKind kind) {
       return "depth disagrees";
     case FlagKind::kInconsistent:
       return "inconsistent";
+    case FlagKind::kProjectionDepth:
+      return "projection off the depth";
+    case FlagKind::kFastCamera:
+      return "fast camera";
   }
   return "?";
 }
@@ -144,6 +151,10 @@ const char* ToToken(FlagKind kind) {
       return "depth_disagreement";
     case FlagKind::kInconsistent:
       return "inconsistent";
+    case FlagKind::kProjectionDepth:
+      return "projection_depth";
+    case FlagKind::kFastCamera:
+      return "fast_camera";
   }
   return "?";
 }
@@ -283,6 +294,28 @@ std::vector<ReviewFlag> MergeReview(std::vector<ReviewFlag> fresh,
     if (it != kept.end()) f.status = it->second;
   }
   return fresh;
+}
+
+std::set<FlagKind> ReviewCheckKinds() {
+  return {FlagKind::kOverlapJump, FlagKind::kSizeSpike, FlagKind::kMissingDepth,
+          FlagKind::kDepthDisagreement, FlagKind::kInconsistent};
+}
+
+std::set<FlagKind> ProjectionFlagKinds() {
+  return {FlagKind::kProjectionDepth, FlagKind::kFastCamera};
+}
+
+std::vector<ReviewFlag> MergeReviewOfKinds(std::vector<ReviewFlag> fresh,
+                                           const std::vector<ReviewFlag>& previous,
+                                           const std::set<FlagKind>& kinds) {
+  std::vector<ReviewFlag> merged = MergeReview(std::move(fresh), previous);
+  for (const ReviewFlag& f : previous) {
+    if (!kinds.count(f.kind)) merged.push_back(f);
+  }
+  std::stable_sort(merged.begin(), merged.end(), [](const ReviewFlag& a, const ReviewFlag& b) {
+    return a.frame != b.frame ? a.frame < b.frame : a.kind < b.kind;
+  });
+  return merged;
 }
 
 std::set<int> OpenFlagFrames(const std::vector<ReviewFlag>& flags) {

@@ -25,8 +25,12 @@ enum class FlagKind {
   kMissingDepth,       // most pixels of the box have no depth
   kDepthDisagreement,  // the box's depth mode is far from the neighbours'
   kInconsistent,       // the sequence's tags say visible and there is no box, or the reverse
+  // From a projection from camera poses (projection_review.h); added after
+  // the others, so files written before them still load.
+  kProjectionDepth,  // the projected object is not where the frame's depth is
+  kFastCamera,       // the camera moved or turned fast since the previous frame
 };
-inline constexpr int kFlagKindCount = 5;
+inline constexpr int kFlagKindCount = 7;
 
 enum class FlagStatus {
   kOpen,       // not looked at yet
@@ -36,7 +40,8 @@ enum class FlagStatus {
 
 // "overlap jump", ... for the user; ToToken gives the file's words
 // ("overlap_jump", "size_spike", "missing_depth", "depth_disagreement",
-// "inconsistent"; "open", "resolved", "dismissed").
+// "inconsistent", "projection_depth", "fast_camera"; "open", "resolved",
+// "dismissed").
 const char* ToString(FlagKind kind);
 const char* ToString(FlagStatus status);
 const char* ToToken(FlagKind kind);
@@ -116,6 +121,19 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
 // apply are dropped.
 std::vector<ReviewFlag> MergeReview(std::vector<ReviewFlag> fresh,
                                     const std::vector<ReviewFlag>& previous);
+
+// The kinds RunReview checks, and those of a projection's review
+// (projection_review.h).
+std::set<FlagKind> ReviewCheckKinds();
+std::set<FlagKind> ProjectionFlagKinds();
+
+// MergeReview for a run of checks that give only the flags of `kinds`: the
+// flags of `previous` of other kinds are kept as they are (a projection's
+// flags survive a run of RunReview, and the reverse). In frame order, then
+// kind.
+std::vector<ReviewFlag> MergeReviewOfKinds(std::vector<ReviewFlag> fresh,
+                                           const std::vector<ReviewFlag>& previous,
+                                           const std::set<FlagKind>& kinds);
 
 // The frames with an open flag (for the timeline).
 std::set<int> OpenFlagFrames(const std::vector<ReviewFlag>& flags);

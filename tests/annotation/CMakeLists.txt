@@ -8,3 +8,4 @@ rgbd_test(NAME annotation_timeline_test SOURCES timeline_test.cc LIBS rgbd_annot
 rgbd_test(NAME annotation_review_test SOURCES review_test.cc LIBS rgbd_annotation)
 rgbd_test(NAME annotation_depth_panel_data_test SOURCES depth_panel_data_test.cc LIBS rgbd_annotation)
 rgbd_test(NAME annotation_projection_track_test SOURCES projection_track_test.cc LIBS rgbd_annotation)
+rgbd_test(NAME annotation_projection_review_test SOURCES projection_review_test.cc LIBS rgbd_annotation)

@@ -177,6 +177,26 @@ TEST(AnnotationIoTest, ReviewFlagsRoundTripWithTheirStatusAndMessage) {
   EXPECT_THROW(FormatAnnotation(AnnotationTrack(2), {flags[0]}), std::invalid_argument);
 }
 
+TEST(AnnotationIoTest, ProjectionFlagsRoundTripAndOlderKindsStillRead) {
+  test::TempDir dir;
+  const std::vector<ReviewFlag> flags = {
+      {0, FlagKind::kProjectionDepth, "40 % of the projected points with depth lie in front",
+       FlagStatus::kOpen},
+      {1, FlagKind::kFastCamera, "the camera turned 4.0 degrees", FlagStatus::kDismissed}};
+  WriteAnnotation(dir / "seq.rgbdann", MixedTrack(), flags);
+  EXPECT_EQ(ReadAnnotationFile(dir / "seq.rgbdann").flags, flags);
+  const std::string text = FormatAnnotation(MixedTrack(), flags);
+  EXPECT_NE(text.find("kind=projection_depth status=open"), std::string::npos) << text;
+  EXPECT_NE(text.find("kind=fast_camera status=dismissed"), std::string::npos) << text;
+  // A file written before these kinds existed reads as it did.
+  const AnnotationFile old = ParseAnnotationFile(
+      std::string("rgbdann 2\nlength 1\n") + kGoodFrame +
+          "flag frame=0 kind=depth_disagreement status=open message=x\n",
+      "old.rgbdann");
+  ASSERT_EQ(old.flags.size(), 1u);
+  EXPECT_EQ(old.flags[0].kind, FlagKind::kDepthDisagreement);
+}
+
 TEST(AnnotationIoTest, VersionOneFilesStillReadWithoutFlags) {
   const AnnotationFile read = ParseAnnotationFile(
       std::string("rgbdann 1\nlength 1\n") + kGoodFrame, "old.rgbdann");

@@ -196,6 +196,35 @@ TEST(ReviewTest, ARerunKeepsTheStatusOfFlagsThatStillApplyAndDropsTheOthers) {
   EXPECT_EQ(OpenFlagFrames(again), std::set<int>{15});
 }
 
+TEST(ReviewTest, MergeOfKindsKeepsTheOtherChecksFlags) {
+  const std::vector<ReviewFlag> previous = {
+      {3, FlagKind::kSizeSpike, "spike", FlagStatus::kDismissed},
+      {5, FlagKind::kFastCamera, "fast", FlagStatus::kDismissed},
+      {9, FlagKind::kProjectionDepth, "off", FlagStatus::kOpen},
+      {9, FlagKind::kOverlapJump, "jump", FlagStatus::kOpen}};
+  // A new projection: frame 5 still fast (its status kept), frame 9 no
+  // longer off the depth (dropped), frame 2 new; the size spike and the
+  // overlap jump are RunReview's and stay as they were.
+  const std::vector<ReviewFlag> merged = MergeReviewOfKinds(
+      {{2, FlagKind::kProjectionDepth, "new", FlagStatus::kOpen},
+       {5, FlagKind::kFastCamera, "fast again", FlagStatus::kOpen}},
+      previous, ProjectionFlagKinds());
+  const std::vector<ReviewFlag> expected = {
+      {2, FlagKind::kProjectionDepth, "new", FlagStatus::kOpen},
+      {3, FlagKind::kSizeSpike, "spike", FlagStatus::kDismissed},
+      {5, FlagKind::kFastCamera, "fast again", FlagStatus::kDismissed},
+      {9, FlagKind::kOverlapJump, "jump", FlagStatus::kOpen}};
+  EXPECT_EQ(merged, expected);
+  // And a new run of the checks keeps the projection's flags.
+  const std::vector<ReviewFlag> checks = MergeReviewOfKinds({}, previous, ReviewCheckKinds());
+  ASSERT_EQ(checks.size(), 2u);
+  EXPECT_EQ(checks[0], previous[1]);
+  EXPECT_EQ(checks[1], previous[2]);
+  for (FlagKind kind : ProjectionFlagKinds()) EXPECT_FALSE(ReviewCheckKinds().count(kind));
+  EXPECT_EQ(static_cast<int>(ProjectionFlagKinds().size() + ReviewCheckKinds().size()),
+            kFlagKindCount);
+}
+
 TEST(ReviewTest, OptionsAreCheckedAndACancelledRunReturnsNothing) {
   EXPECT_TRUE(ReviewOptions().Check());
   const auto bad = [](auto change) {
@@ -223,10 +252,17 @@ TEST(ReviewTest, OptionsAreCheckedAndACancelledRunReturnsNothing) {
 }
 
 TEST(ReviewTest, TokensRoundTrip) {
+  std::set<std::string> tokens;
   for (FlagKind kind : {FlagKind::kOverlapJump, FlagKind::kSizeSpike, FlagKind::kMissingDepth,
-                        FlagKind::kDepthDisagreement, FlagKind::kInconsistent}) {
+                        FlagKind::kDepthDisagreement, FlagKind::kInconsistent,
+                        FlagKind::kProjectionDepth, FlagKind::kFastCamera}) {
     EXPECT_EQ(ParseFlagKind(ToToken(kind)), kind);
+    EXPECT_STRNE(ToString(kind), "?");
+    tokens.insert(ToToken(kind));
   }
+  EXPECT_EQ(static_cast<int>(tokens.size()), kFlagKindCount);
+  EXPECT_EQ(ParseFlagKind("projection_depth"), FlagKind::kProjectionDepth);
+  EXPECT_EQ(ParseFlagKind("fast_camera"), FlagKind::kFastCamera);
   for (FlagStatus status : {FlagStatus::kOpen, FlagStatus::kResolved, FlagStatus::kDismissed}) {
     EXPECT_EQ(ParseFlagStatus(ToToken(status)), status);
   }

@@ -373,6 +373,10 @@ ProjectedObject ProjectObject(const ObjectModel& model,
       const double tolerance =
           options.visibility_tolerance_m + options.visibility_tolerance_per_m * q.z;
       if (d != 0 && d / 1000.0 < q.z - tolerance) continue;  // something nearer hides it
+      if (d != 0) {
+        ++result.measured_points;
+        if (d / 1000.0 > q.z + tolerance) ++result.behind_points;
+      }
     }
     ++result.visible_points;
     // A pixel's centre is at +0.5; a point covers half a voxel around it.

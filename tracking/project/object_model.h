@@ -145,6 +145,14 @@ struct ProjectedObject {
   int in_image_points = 0;
   // Of those, points on the image that pass the depth test.
   int visible_points = 0;
+  // Of the visible points, those whose pixel has a depth (the others pass
+  // the test because the depth is missing), and of these the points that
+  // lie in front of the measured surface by more than the visibility
+  // tolerance: the sensor sees past where the model puts the object (a pose
+  // or time-offset error, or an object that moved). behind / measured is
+  // the projection's disagreement with the depth (projection_review.h).
+  int measured_points = 0;
+  int behind_points = 0;
   // visible / model points, and visible / unoccluded (0 when none).
   double visible_share = 0.0;
   double unoccluded_visible_share = 0.0;

@@ -116,6 +116,7 @@ std::optional<ProjectJobResult> RunProjectJob(const SequenceInfo& info,
   const int n = info.Length();
   result.frames.assign(static_cast<std::size_t>(n), {});
   std::vector<char> posed(static_cast<std::size_t>(n), 0);
+  result.poses.assign(static_cast<std::size_t>(n), std::nullopt);
   const bool done = ParallelFor(
       n, options.threads,
       [&](int i, const ItemProgress&) {
@@ -126,6 +127,7 @@ std::optional<ProjectJobResult> RunProjectJob(const SequenceInfo& info,
           return true;
         }
         posed[static_cast<std::size_t>(i)] = 1;
+        result.poses[static_cast<std::size_t>(i)] = pose;
         result.frames[static_cast<std::size_t>(i)] =
             ProjectObject(model, LoadDepth(info, i), *pose, info.camera, options.projection);
         return true;

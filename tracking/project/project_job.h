@@ -52,6 +52,9 @@ struct ProjectJobResult {
   // One per frame; a frame without a pose has no box and pose_frames false.
   std::vector<ProjectedObject> frames;
   std::vector<bool> has_pose;
+  // Each frame's camera pose (world_from_camera, at its colour time), none
+  // where has_pose is false.
+  std::vector<std::optional<Eigen::Isometry3d>> poses;
 };
 
 // Runs the whole job on `info`'s frames (their depth only; timestamps:

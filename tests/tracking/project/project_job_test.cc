@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
+#include "tests/tracking/project/project_fixtures.h"
 #include "tracking/core/data_error.h"
 #include "tracking/io/poses.h"
 #include "tracking/io/sequence_info.h"
@@ -18,6 +19,9 @@ namespace rgbd::tracking {
 namespace {
 
 using rgbd::test::TempDir;
+using testing::StaticTargetSpec;
+using testing::WritePerFramePoses;
+using testing::WriteTumTrajectory;
 
 // Frames where the projection and the ground truth disagree about having a
 // box, and how many of them are more than `slack` frames from a frame where
@@ -56,55 +60,13 @@ Agreement Compare(const std::vector<MaybeBox>& truth,
   return a;
 }
 
-// A static box on the floor of a furnished room, the camera panning and
-// moving sideways past it; the camera's poses written as a TUM trajectory
-// stamped `pose_lag_s` later than the frames (pose time = frame time +
-// pose_lag_s).
-SynthSpec StaticTargetSpec() {
-  SynthSpec s;
-  s.name = "static_box";
-  s.seed = 23;
-  s.num_frames = 40;
-  s.target = SynthTargetKind::kRigid;
-  s.rigid_shape = SynthRigidShape::kBox;
-  s.target_scale = 1.4;  // ~0.5 m
-  s.path = {Eigen::Vector3d(0.0, 2.2, 0.25)};
-  s.clutter = 5;
-  // Looking down at it, sliding 0.7 m to the left while turning right to
-  // keep it in view: its front and left side are seen.
-  s.camera_motion.pitch_deg = 25.0;
-  s.camera_motion.pan_amplitude_deg = 15.0;
-  s.camera_motion.pan_period_s = 2.0;
-  s.camera_motion.dolly_amplitude = Eigen::Vector3d(-0.7, 0.2, 0.1);
-  s.camera_motion.dolly_period_s = 2.5;
-  s.camera_motion.shake_deg = 1.0;
-  return s.WithImageSize(320, 240);
-}
-
-void WriteTrajectory(const SynthScene& scene, double pose_lag_s, const std::filesystem::path& file) {
-  std::string text = "# timestamp tx ty tz qx qy qz qw\n";
-  for (int i = 0; i < scene.NumFrames(); ++i) {
-    const Eigen::Isometry3d world_from_camera = scene.CameraFromWorld(i).inverse();
-    const Eigen::Quaterniond q(world_from_camera.linear());
-    const Eigen::Vector3d t = world_from_camera.translation();
-    char line[256];
-    // Frames are stamped at 30 fps from 0 (WriteSynthSequence); the poses
-    // from 1000 s on, as a capture clock would.
-    std::snprintf(line, sizeof line, "%.6f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n",
-                  1000.0 + i / scene.Spec().fps + pose_lag_s, t.x(), t.y(), t.z(), q.x(), q.y(),
-                  q.z(), q.w());
-    text += line;
-  }
-  rgbd::test::WriteFile(file, text);
-}
-
 TEST(ProjectJobTest, SyntheticStaticTargetMatchesTheExactGroundTruth) {
   TempDir dir;
   const SynthSpec spec = StaticTargetSpec();
   ASSERT_TRUE(WriteSynthSequence(spec, dir / "seq"));
   const SynthScene scene(spec);
   constexpr double kLag = 0.040;
-  WriteTrajectory(scene, kLag, dir / "poses.txt");
+  WriteTumTrajectory(scene, kLag, dir / "poses.txt");
   SequenceInfo info = ReadSequenceInfo(dir / "seq");
   info.clock_origin_us = 1'000'000'000;  // the trajectory's clock at frame time 0
   ASSERT_EQ(info.Length(), 40);
@@ -152,18 +114,7 @@ TEST(ProjectJobTest, SyntheticStaticTargetMatchesTheExactGroundTruth) {
 
   // The same poses as ScanNet's per-frame matrices (pose/<n>.txt): no
   // offset to estimate, the same boxes as with the exact offset.
-  std::filesystem::create_directories(dir / "pose");
-  for (int i = 0; i < scene.NumFrames(); ++i) {
-    const Eigen::Matrix4d m = scene.CameraFromWorld(i).inverse().matrix();
-    std::string text;
-    for (int r = 0; r < 4; ++r) {
-      char row[160];
-      std::snprintf(row, sizeof row, "%.12f %.12f %.12f %.12f\n", m(r, 0), m(r, 1), m(r, 2),
-                    m(r, 3));
-      text += row;
-    }
-    rgbd::test::WriteFile(dir / "pose" / (std::to_string(i) + ".txt"), text);
-  }
+  WritePerFramePoses(scene, dir / "pose");
   const std::optional<ProjectJobResult> per_frame =
       RunProjectJob(info, ReadTrajectory(dir / "pose", info.Length()), references, options);
   ASSERT_TRUE(per_frame);
