@@ -158,6 +158,23 @@ int AnnotationSession::ApplyProposals(int first, const std::vector<Proposal>& pr
   return static_cast<int>(history_.back().changes.size());
 }
 
+int AnnotationSession::ApplyTrack(const AnnotationTrack& projected, const std::string& label) {
+  if (projected.Length() != Length()) {
+    throw std::invalid_argument("ApplyTrack: a track of " + std::to_string(projected.Length()) +
+                                " frames for a session of " + std::to_string(Length()));
+  }
+  std::vector<FrameState> states;
+  for (int i = 0; i < Length(); ++i) {
+    const FrameAnnotation& current = track_.At(i);
+    FrameAnnotation frame = projected.At(i);
+    if (current.IsConfirmed() || !frame.IsAnnotated()) continue;
+    frame.keyframe = current.keyframe;
+    states.push_back({i, frame});
+  }
+  if (!Commit(label, states)) return 0;
+  return static_cast<int>(history_.back().changes.size());
+}
+
 int AnnotationSession::AcceptProposals(int first,
                                        int last,
                                        std::optional<double> min_confidence) {

@@ -89,6 +89,14 @@ class AnnotationSession {
   // occluded one; keyframe flags are kept. Returns the number of frames that
   // changed.
   int ApplyProposals(int first, const std::vector<Proposal>& proposals);
+  // Writes the annotated frames of `projected` (a track of this length, as
+  // TrackFromProjection gives it: unreviewed proposals with their
+  // visibility) on the frames that are not confirmed; the frames' keyframe
+  // flags are kept, confirmed frames and frames `projected` leaves
+  // unannotated are not touched. One undo step, labelled `label`. Returns
+  // the number of frames that changed. Throws std::invalid_argument for a
+  // track of another length.
+  int ApplyTrack(const AnnotationTrack& projected, const std::string& label);
   // Confirms the unreviewed proposals in [first, last] (provenance becomes
   // kAcceptedProposal); with `min_confidence`, only those with a confidence
   // of at least that. Returns the number of frames accepted.

@@ -76,6 +76,9 @@ const std::map<std::string, std::string>& Descriptions() {
       {"annotate.nudge_down_10", "Move the box 10 pixels down."},
       {"reviewGroundTruthAction",
        "Run the ground-truth checks; their flags go to the Review dock."},
+      {"projectAction",
+       "Project a static object's keyframe boxes into every frame with the camera's poses "
+       "(unreviewed proposals, one undo step); its flags go to the Review dock."},
       {"view.colour", "Show the colour image."},
       {"view.depth", "Show the depth image."},
       {"view.blend", "Show colour and depth blended."},

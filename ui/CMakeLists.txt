@@ -18,6 +18,7 @@ add_library(rgbd_ui
   log_panel.cc
   main_window.cc
   point_cloud_view.cc
+  projection_runner.cc
   report_charts.cc
   results_model.cc
   review_panel.cc

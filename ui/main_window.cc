@@ -39,6 +39,7 @@
 #include "ui/key_map_dialog.h"
 #include "ui/log_panel.h"
 #include "ui/point_cloud_view.h"
+#include "ui/projection_runner.h"
 #include "ui/review_panel.h"
 #include "ui/sequence_controller.h"
 #include "ui/shortcuts_dialog.h"
@@ -67,7 +68,8 @@ MainWindow::MainWindow(QWidget* parent)
       timeline_(new TimelineStrip(this)),
       timeline_controller_(new TimelineController(controller_, annotation_, timeline_, this)),
       point_cloud_(new PointCloudView(this)),
-      review_(new ReviewPanel(controller_, annotation_, timeline_controller_, jobs_, this)) {
+      review_(new ReviewPanel(controller_, annotation_, timeline_controller_, jobs_, this)),
+      projection_(new ProjectionRunner(controller_, annotation_, review_, jobs_, this)) {
   setWindowTitle(tr("rgbdtrack annotator"));
   setWindowIcon(QIcon(":/icons/rgbdtrack.svg"));
   setAcceptDrops(true);
@@ -161,6 +163,10 @@ MainWindow::MainWindow(QWidget* parent)
   connect(review_, &ReviewPanel::failed, this, &MainWindow::ShowError);
   connect(review_, &ReviewPanel::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+  connect(projection_, &ProjectionRunner::jobStarted, this, &MainWindow::ShowJobProgress);
+  connect(projection_, &ProjectionRunner::failed, this, &MainWindow::ShowError);
+  connect(projection_, &ProjectionRunner::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 15000); });
   connect(annotation_, &AnnotationController::failed, this,
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
   connect(timeline_controller_, &TimelineController::message, this,
@@ -324,6 +330,7 @@ void MainWindow::BuildActions() {
   inspector_->BuildActions(view, navigate, tracker);
   benchmark_->BuildActions(tracker);
   review_->BuildActions(annotate, view);
+  projection_->BuildActions(annotate);
 
   QMenu* settings = menuBar()->addMenu(tr("&Settings"));
   QAction* key_settings =

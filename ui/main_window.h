@@ -16,6 +16,7 @@ class JobRunner;
 class KeyMap;
 class LogPanel;
 class PointCloudView;
+class ProjectionRunner;
 class ReviewPanel;
 class SequenceController;
 class TimelineController;
@@ -50,6 +51,7 @@ class MainWindow : public QMainWindow {
   TimelineStrip* timeline() const { return timeline_; }
   TimelineController* timelineController() const { return timeline_controller_; }
   ReviewPanel* review() const { return review_; }
+  ProjectionRunner* projection() const { return projection_; }
   QStringList recentSequences() const;
 
  protected:
@@ -104,6 +106,7 @@ class MainWindow : public QMainWindow {
   TimelineController* timeline_controller_;
   PointCloudView* point_cloud_;
   ReviewPanel* review_;
+  ProjectionRunner* projection_;
   QSlider* slider_ = nullptr;
   QLabel* frame_label_ = nullptr;
   QLabel* annotation_label_ = nullptr;

@@ -346,6 +346,18 @@ void ReviewPanel::SetSelectedStatus(FlagStatus status) {
   Persist();
 }
 
+bool ReviewPanel::AddFlags(std::vector<ReviewFlag> flags,
+                           const std::set<annotation::FlagKind>& kinds) {
+  annotation::AnnotationSession* session = annotation_->session();
+  if (!session) return false;
+  const bool any = !flags.empty();
+  session->SetReviewFlags(
+      annotation::MergeReviewOfKinds(std::move(flags), session->reviewFlags(), kinds));
+  if (any) ShowDock();
+  Persist();
+  return true;
+}
+
 bool ReviewPanel::RunChecks() {
   const annotation::AnnotationSession* session = annotation_->session();
   if (!sequence_->IsOpen() || !session) {
@@ -391,7 +403,9 @@ bool ReviewPanel::RunChecks() {
           return;
         }
         if (!now || now->file() != file) return;  // another sequence opened meanwhile
-        now->SetReviewFlags(annotation::MergeReview(std::move(**result), now->reviewFlags()));
+        // The projection's flags (ProjectionFlagKinds) are not these checks'.
+        now->SetReviewFlags(annotation::MergeReviewOfKinds(std::move(**result), now->reviewFlags(),
+                                                           annotation::ReviewCheckKinds()));
         ShowDock();
         Persist();
         const auto& flags = now->reviewFlags();

@@ -3,6 +3,7 @@
 #include <QObject>
 #include <QString>
 #include <set>
+#include <vector>
 
 #include "annotation/review.h"
 
@@ -55,6 +56,14 @@ class ReviewPanel : public QObject {
   // another job runs. When the job ends the new flags replace the old ones,
   // keeping the status of those that still apply (annotation::MergeReview).
   bool RunChecks();
+  // Adds the flags of another check (a projection from camera poses) that
+  // gives only flags of `kinds`: they replace the session's flags of those
+  // kinds, keeping the status of those that still apply
+  // (annotation::MergeReviewOfKinds); the other flags stay. Saves them with
+  // the annotation and shows the dock when there are any. False when no
+  // annotation is open.
+  bool AddFlags(std::vector<annotation::ReviewFlag> flags,
+                const std::set<annotation::FlagKind>& kinds);
   // Sets the status of flag `index` (into the session's reviewFlags()).
   bool SetStatus(int index, annotation::FlagStatus status);
   // Sets the status of the flags selected in the list.

@@ -173,6 +173,46 @@ TEST(AnnotationSessionTest,
   EXPECT_THROW(session.ApplyProposals(4, run), std::out_of_range);
 }
 
+TEST(AnnotationSessionTest, ApplyTrackKeepsConfirmedFramesAndIsOneJournaledUndoStep) {
+  test::TempDir dir;
+  const auto file = dir / "seq.rgbdann";
+  AnnotationSession session = AnnotationSession::Open(file, 6);
+  session.SetFrame(0, Manual(Box{1, 1, 5, 5}, /*keyframe=*/true));
+  session.SetFrame(2, Unreviewed(Box{9, 9, 5, 5}, 0.5));
+  session.SetFrame(3, {std::nullopt, Visibility::kVisible, Provenance::kNone, true});
+  session.SetFrame(4, Absent(Visibility::kOutOfView));
+  const std::string undo_before = session.UndoLabel();
+  AnnotationTrack projected(6);
+  const auto proposal = [](std::optional<Box> box, Visibility v) {
+    return FrameAnnotation{box, v, Provenance::kUnreviewedProposal, false};
+  };
+  for (int i = 0; i < 5; ++i) projected.Set(i, proposal(Box{2.0 + i, 2, 5, 5}, Visibility::kPartlyOccluded));
+  // Frame 5 is left unannotated (no pose): the session's frame stays.
+  const int changed = session.ApplyTrack(projected, "Project from camera poses");
+  // Frames 1, 2 and 3; 0 and 4 are confirmed.
+  EXPECT_EQ(changed, 3);
+  EXPECT_EQ(*session.At(0).box, (Box{1, 1, 5, 5}));
+  EXPECT_EQ(session.At(1), projected.At(1));
+  EXPECT_EQ(session.At(2).visibility, Visibility::kPartlyOccluded);
+  EXPECT_TRUE(session.At(3).keyframe);  // its flag is kept
+  EXPECT_EQ(*session.At(3).box, (Box{5, 2, 5, 5}));
+  EXPECT_EQ(session.At(4).visibility, Visibility::kOutOfView);
+  EXPECT_FALSE(session.At(5).IsAnnotated());
+  EXPECT_EQ(session.UndoLabel(), "Project from camera poses");
+  EXPECT_EQ(session.ApplyTrack(projected, "again"), 0);  // nothing new: no step
+  EXPECT_EQ(session.UndoLabel(), "Project from camera poses");
+  {
+    // Journaled: a crash now loses nothing.
+    const Recovery recovery = Recover(file);
+    EXPECT_EQ(recovery.track.At(1), projected.At(1));
+  }
+  ASSERT_TRUE(session.Undo());
+  EXPECT_FALSE(session.At(1).IsAnnotated());
+  EXPECT_EQ(*session.At(2).box, (Box{9, 9, 5, 5}));
+  EXPECT_EQ(session.UndoLabel(), undo_before);
+  EXPECT_THROW(session.ApplyTrack(AnnotationTrack(5), "x"), std::invalid_argument);
+}
+
 TEST(AnnotationSessionTest, AcceptProposalsWithAThresholdLeavesLowAndMissingConfidences) {
   AnnotationSession session(AnnotationTrack(4));
   session.ApplyProposals(0,

@@ -21,3 +21,4 @@ rgbd_test(NAME ui_key_map_test SOURCES key_map_test.cc LIBS ${UI_TEST_LIBS} rgbd
 rgbd_test(NAME ui_point_cloud_view_test SOURCES point_cloud_view_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui XVFB)
 rgbd_test(NAME ui_review_panel_test SOURCES review_panel_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation MAIN rgbd_ui_test_main LABELS gui)
 rgbd_test(NAME ui_benchmark_test SOURCES benchmark_test.cc LIBS ${UI_TEST_LIBS} MAIN rgbd_ui_test_main LABELS gui)
+rgbd_test(NAME ui_projection_runner_test SOURCES projection_runner_test.cc LIBS ${UI_TEST_LIBS} rgbd_annotation rgbd_tracking_synth MAIN rgbd_ui_test_main LABELS gui)
