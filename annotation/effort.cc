@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "annotation/annotation_session.h"
+#include "annotation/projection_track.h"
 #include "tracking/core/data_error.h"
 
 namespace rgbd::annotation {
@@ -79,9 +80,88 @@ double CorrectionsPerHundredFrames(const std::vector<EffortResult>& results) {
   long frames = 0, corrections = 0;
   for (const EffortResult& r : results) {
     frames += r.frames;
-    corrections += r.corrections;
+    corrections += r.Work();
   }
   return frames > 0 ? 100.0 * static_cast<double>(corrections) / static_cast<double>(frames) : 0.0;
+}
+
+}  // namespace rgbd::annotation
+
+namespace rgbd::annotation {
+
+std::vector<int> ChooseReferenceFrames(const std::vector<MaybeBox>& truth, int count) {
+  std::vector<int> with_box;
+  for (int i = 0; i < static_cast<int>(truth.size()); ++i) {
+    if (truth[static_cast<std::size_t>(i)]) with_box.push_back(i);
+  }
+  std::vector<int> frames;
+  if (with_box.empty() || count <= 0) return frames;
+  const int n = static_cast<int>(with_box.size());
+  const int k = std::min(count, n);
+  for (int j = 0; j < k; ++j) {
+    // Part j of k of the frames with a box; its largest box (the earliest
+    // of equal ones).
+    const int first = static_cast<int>(static_cast<long long>(j) * n / k);
+    const int last = static_cast<int>(static_cast<long long>(j + 1) * n / k);
+    int best = with_box[static_cast<std::size_t>(first)];
+    for (int m = first + 1; m < last; ++m) {
+      const int f = with_box[static_cast<std::size_t>(m)];
+      if (truth[static_cast<std::size_t>(f)]->Area() >
+          truth[static_cast<std::size_t>(best)]->Area()) {
+        best = f;
+      }
+    }
+    frames.push_back(best);
+  }
+  return frames;
+}
+
+std::optional<EffortResult> SimulateProjectionAnnotation(
+    const tracking::SequenceInfo& info,
+    const tracking::CameraTrajectory& trajectory,
+    const std::vector<MaybeBox>& truth,
+    const ProjectionEffortOptions& options,
+    const tracking::ProgressCallback& progress) {
+  if (!options.Check()) throw std::invalid_argument("SimulateProjectionAnnotation: invalid options");
+  const int length = std::min(info.Length(), static_cast<int>(truth.size()));
+  EffortResult result;
+  result.sequence = info.name;
+  result.drawn = 0;
+  if (length == 0) return result;
+  const std::vector<MaybeBox> covered(truth.begin(), truth.begin() + length);
+  const std::vector<int> frames = ChooseReferenceFrames(covered, options.reference_boxes);
+  if (frames.empty()) {
+    throw tracking::DataError(info.dir.string(), "the ground truth has no box to draw");
+  }
+  std::vector<tracking::ReferenceBox> references;
+  for (int f : frames) references.push_back({f, *covered[static_cast<std::size_t>(f)]});
+  const std::optional<tracking::ProjectJobResult> projected =
+      tracking::RunProjectJob(info, trajectory, references, options.project, progress);
+  if (!projected) return std::nullopt;
+
+  // The session as the window has it: the drawn keyframes, then the
+  // projection on every other frame (one step).
+  AnnotationSession session{AnnotationTrack(info.Length())};
+  for (const tracking::ReferenceBox& r : references) {
+    FrameAnnotation drawn = Correction(r.box);
+    drawn.keyframe = true;
+    session.SetFrame(r.frame, drawn);
+  }
+  session.ApplyTrack(TrackFromProjection(*projected, references, options.project.projection),
+                     "Project from camera poses");
+  result.drawn = static_cast<int>(references.size());
+  result.frames = length;
+  for (int i = 0; i < length; ++i) {
+    if (session.At(i).IsConfirmed()) continue;  // a drawn box
+    if (Agrees(session.At(i).box, covered[static_cast<std::size_t>(i)], options.effort.accept_iou)) {
+      session.AcceptProposals(i, i);
+      ++result.accepted;
+    } else {
+      session.SetFrame(i, Correction(covered[static_cast<std::size_t>(i)]));
+      ++result.corrections;
+    }
+  }
+  return result;
 }
 
 }  // namespace rgbd::annotation

@@ -1,5 +1,7 @@
 #include "annotation/effort.h"
 
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -7,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
+#include "tests/tracking/project/project_fixtures.h"
 #include "tracking/core/data_error.h"
 #include "tracking/io/dataset.h"
+#include "tracking/io/poses.h"
 #include "tracking/synth/synth_scene.h"
 #include "tracking/synth/synth_suite.h"
 
@@ -114,6 +118,86 @@ TEST_F(EffortTest, ARealTrackerAndBadInput) {
   EffortOptions bad;
   bad.accept_iou = 0.0;
   EXPECT_THROW(SimulateAnnotation(*tracker, *sequence, truth, bad), std::invalid_argument);
+}
+
+TEST(ChooseReferenceFramesTest, TakesTheLargestBoxOfEachRunOfTheFramesWithABox) {
+  std::vector<MaybeBox> truth(11);
+  // Boxes on 2, 3 | 4, 7 | 8, 9, 10 (three runs of the 7 frames).
+  for (int i : {2, 3, 4, 7, 8, 9, 10}) truth[static_cast<std::size_t>(i)] = Box{1, 1, 5, 5};
+  truth[3] = Box{1, 1, 6, 6};
+  truth[7] = Box{1, 1, 7, 7};
+  truth[10] = Box{1, 1, 9, 9};
+  EXPECT_EQ(ChooseReferenceFrames(truth, 3), (std::vector<int>{3, 7, 10}));
+  EXPECT_EQ(ChooseReferenceFrames(truth, 2), (std::vector<int>{3, 10}));
+  EXPECT_EQ(ChooseReferenceFrames(truth, 1), (std::vector<int>{10}));
+  std::vector<MaybeBox> two(5);
+  two[1] = two[3] = Box{1, 1, 5, 5};
+  EXPECT_EQ(ChooseReferenceFrames(two, 3), (std::vector<int>{1, 3}));
+  EXPECT_TRUE(ChooseReferenceFrames(std::vector<MaybeBox>(4), 3).empty());
+}
+
+// Issue 18's effort figure: three drawn boxes in 150 frames of a static
+// target seen by a moving camera, the projection proposing every other
+// frame, against the default proposing tracker (CSRT) on the same frames;
+// and the same with a person walking just in front of the target.
+TEST(ProjectionEffortTest, StaticTargetScenesNeedFewCorrectionsAndFewerThanATracker) {
+  test::TempDir dir("rgbdtrack_projection_effort");
+  // Both replays of one scene.
+  const auto replay = [&dir](const tracking::SynthSpec& spec, EffortResult* tracker,
+                             EffortResult* projection) {
+    const auto seq = dir / spec.name;
+    ASSERT_TRUE(tracking::WriteSynthSequence(spec, seq)) << spec.name;
+    tracking::testing::WriteTumTrajectory(tracking::SynthScene(spec), 0.02, seq / "poses.txt",
+                                          0.0);
+    std::unique_ptr<tracking::Sequence> sequence = tracking::Sequence::Open(seq);
+    const std::vector<MaybeBox> truth = tracking::ReadGroundTruth(seq);
+    int visible = 0;
+    for (const MaybeBox& b : truth) visible += b ? 1 : 0;
+    std::unique_ptr<tracking::Tracker> csrt = tracking::CreateTracker("csrt");
+    *tracker = SimulateAnnotation(*csrt, *sequence, truth);
+    ProjectionEffortOptions options;
+    options.project.threads = 2;
+    const std::optional<EffortResult> p = SimulateProjectionAnnotation(
+        sequence->Info(), tracking::ReadTrajectory(seq / "poses.txt", sequence->Length()), truth,
+        options);
+    ASSERT_TRUE(p);
+    EXPECT_EQ(p->drawn, 3);
+    EXPECT_EQ(p->frames, 150);
+    EXPECT_EQ(p->corrections + p->accepted + p->drawn, 150);
+    std::printf("%s: %d visible frames; csrt %d corrections (%.2f per 100), projection %d drawn "
+                "+ %d corrections (%.2f per 100)\n",
+                spec.name.c_str(), visible, tracker->corrections, tracker->PerHundredFrames(),
+                p->drawn, p->corrections, p->PerHundredFrames());
+    *projection = *p;
+  };
+  std::vector<EffortResult> tracker_results(2), projection_results(2);
+  replay(tracking::testing::StaticTargetSpec(150), &tracker_results[0], &projection_results[0]);
+  replay(tracking::testing::StaticCanSpec(150), &tracker_results[1], &projection_results[1]);
+  const double tracker = CorrectionsPerHundredFrames(tracker_results);
+  const double projection = CorrectionsPerHundredFrames(projection_results);
+  std::printf("corrections per 100 frames: csrt %.2f, projection %.2f\n", tracker, projection);
+  // The issue's goal: at most 2 per 100 frames (the two drawn boxes beyond
+  // the first are 1.33 of them).
+  EXPECT_LE(projection, 2.0);
+
+  // A person walking just in front of the can: within the visibility
+  // tolerance of its depth (3 cm + 2 %), the projection still counts the
+  // covered points visible, and a few partly covered frames need a box;
+  // still fewer than the tracker, which loses the can there.
+  EffortResult tracker_occluded, projection_occluded;
+  replay(tracking::testing::StaticCanSpec(150, true), &tracker_occluded, &projection_occluded);
+  EXPECT_LT(projection_occluded.PerHundredFrames(), tracker_occluded.PerHundredFrames());
+  EXPECT_LE(projection_occluded.PerHundredFrames(), 6.0);
+
+  ProjectionEffortOptions bad;
+  bad.reference_boxes = 4;
+  std::unique_ptr<tracking::Sequence> sequence = tracking::Sequence::Open(dir / "static_box");
+  EXPECT_THROW(SimulateProjectionAnnotation(sequence->Info(), tracking::CameraTrajectory(),
+                                            tracking::ReadGroundTruth(dir / "static_box"), bad),
+               std::invalid_argument);
+  EXPECT_THROW(SimulateProjectionAnnotation(sequence->Info(), tracking::CameraTrajectory(),
+                                            std::vector<MaybeBox>(150)),
+               tracking::DataError);
 }
 
 }  // namespace

@@ -49,6 +49,13 @@ target_compile_definitions(app_project_command_test PRIVATE
   RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_project_command_test rgbdtrack)
 
+rgbd_test(NAME app_effort_command_test SOURCES effort_command_test.cc
+          LIBS rgbd_tracking rgbd_tracking_synth)
+target_compile_definitions(app_effort_command_test PRIVATE
+  RGBDTRACK_BINARY="$<TARGET_FILE:rgbdtrack>"
+  RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_effort_command_test rgbdtrack)
+
 # scripts/sharded_benchmark.sh (the cluster example of the README) against
 # one unsharded run.
 add_test(NAME app_sharded_benchmark_test
