@@ -187,7 +187,11 @@ bool ProjectionRunner::Start(const Request& request) {
                 .arg(result.time_offset_s, 0, 'f', 4)
                 .arg(how)
                 .arg(result.model_points)
-                .arg(flags);
+                .arg(flags) +
+            (changed == 0 ? tr(" Every frame is confirmed or already had these boxes: confirmed "
+                               "frames are never overwritten (Clear Frame them to project "
+                               "there).")
+                          : QString());
         tracking::LogInfo(text.toStdString());
         last_ = result;
         emit message(text);
