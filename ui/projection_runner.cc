@@ -43,7 +43,8 @@ struct Outcome {
 
 QString Frames(const std::vector<tracking::ReferenceBox>& references) {
   QStringList frames;
-  for (const tracking::ReferenceBox& r : references) frames << QString::number(r.frame + 1);
+  for (const tracking::ReferenceBox& r : references)
+    frames << QString::number(r.frame + 1);
   return frames.join(", ");
 }
 
@@ -63,8 +64,8 @@ ProjectionRunner::ProjectionRunner(SequenceController* sequence,
 
 void ProjectionRunner::BuildActions(QMenu* annotate) {
   annotate->addSeparator();
-  QAction* action =
-      annotate->addAction(tr("Project from Camera &Poses…"), this, &ProjectionRunner::ShowDialog);
+  QAction* action = annotate->addAction(
+      tr("Project from Camera &Poses…"), this, &ProjectionRunner::ShowDialog);
   action->setObjectName("projectAction");
   action->setShortcut(QKeySequence("Ctrl+Shift+P"));
 }
@@ -100,26 +101,29 @@ bool ProjectionRunner::Start(const Request& request) {
   }
   const std::vector<tracking::ReferenceBox> references = ReferenceBoxes();
   if (references.empty()) {
-    emit failed(title, tr("Draw the object's box on one to three frames seen from different "
-                          "sides and mark each a keyframe (K): the projection starts from the "
-                          "keyframes with a confirmed box, and there is none."));
+    emit failed(title,
+                tr("Draw the object's box on one to three frames seen from different "
+                   "sides and mark each a keyframe (K): the projection starts from the "
+                   "keyframes with a confirmed box, and there is none."));
     return false;
   }
   if (references.size() > 3) {
-    emit failed(title, tr("The projection uses one to three keyframes with a box, and there "
-                          "are %1 (frames %2). Unmark the keyframes (K) you do not want as "
-                          "references.")
-                           .arg(references.size())
-                           .arg(Frames(references)));
+    emit failed(title,
+                tr("The projection uses one to three keyframes with a box, and there "
+                   "are %1 (frames %2). Unmark the keyframes (K) you do not want as "
+                   "references.")
+                    .arg(references.size())
+                    .arg(Frames(references)));
     return false;
   }
   const std::filesystem::path poses = request.poses.trimmed().toStdString();
   std::error_code error;
   if (poses.empty() || !std::filesystem::exists(poses, error)) {
-    emit failed(title, poses.empty()
-                           ? tr("Name the camera poses: a TUM trajectory file or a folder of "
-                                "per-frame matrices.")
-                           : tr("%1: no such file or folder.").arg(request.poses.trimmed()));
+    emit failed(title,
+                poses.empty()
+                    ? tr("Name the camera poses: a TUM trajectory file or a folder of "
+                         "per-frame matrices.")
+                    : tr("%1: no such file or folder.").arg(request.poses.trimmed()));
     return false;
   }
   if (request.time_offset_s && !(std::fabs(*request.time_offset_s) < 1e5)) {
@@ -134,29 +138,36 @@ bool ProjectionRunner::Start(const Request& request) {
   options.time_offset_s = request.time_offset_s;
   options.projection.margin_px = request.margin_px;
   auto outcome = std::make_shared<Outcome>();
-  JobRunner::Job job = [info, poses, references, options,
-                        outcome](const tracking::ProgressCallback& progress) {
-    const tracking::CameraTrajectory trajectory = tracking::ReadTrajectory(poses, info.Length());
+  JobRunner::Job job = [info, poses, references, options, outcome](
+                           const tracking::ProgressCallback& progress) {
+    const tracking::CameraTrajectory trajectory =
+        tracking::ReadTrajectory(poses, info.Length());
     std::optional<tracking::ProjectJobResult> result =
         tracking::RunProjectJob(info, trajectory, references, options, progress);
     if (!result) return;  // cancelled
     if (result->estimate && !result->estimate->found) {
-      throw tracking::DataError(poses.string(),
-                                "no pair of frames has poses over the time offsets tried; give "
-                                "the time offset");
+      throw tracking::DataError(
+          poses.string(),
+          "no pair of frames has poses over the time offsets tried; give "
+          "the time offset");
     }
-    outcome->track = annotation::TrackFromProjection(*result, references, options.projection);
+    outcome->track =
+        annotation::TrackFromProjection(*result, references, options.projection);
     outcome->flags = annotation::ReviewProjection(*result);
     outcome->result = std::move(result);
   };
   const std::filesystem::path file = annotation_->file();
   QString busy;
   const bool started = jobs_->StartIfIdle(
-      tr("projection"), std::move(job), this,
-      [this, outcome, file, title, poses, given = request.time_offset_s.has_value()](bool ok, bool cancelled, const QString& job_error) {
+      tr("projection"),
+      std::move(job),
+      this,
+      [this, outcome, file, title, poses, given = request.time_offset_s.has_value()](
+          bool ok, bool cancelled, const QString& job_error) {
         if (!job_error.isEmpty()) {
-          emit failed(title, tr("The projection failed; the annotation is unchanged.\n\n%1")
-                                 .arg(job_error));
+          emit failed(title,
+                      tr("The projection failed; the annotation is unchanged.\n\n%1")
+                          .arg(job_error));
           return;
         }
         if (cancelled || !ok || !outcome->track) {
@@ -164,11 +175,13 @@ bool ProjectionRunner::Start(const Request& request) {
           return;
         }
         annotation::AnnotationSession* session = annotation_->session();
-        if (!session || session->file() != file) return;  // another sequence opened meanwhile
+        if (!session || session->file() != file)
+          return;  // another sequence opened meanwhile
         int changed = 0;
         try {
           changed = session->ApplyTrack(
-              *outcome->track, "Project from camera poses (" + poses.filename().string() + ")");
+              *outcome->track,
+              "Project from camera poses (" + poses.filename().string() + ")");
         } catch (const std::exception& e) {
           emit failed(title, QString::fromStdString(e.what()));
           return;
@@ -180,7 +193,8 @@ bool ProjectionRunner::Start(const Request& request) {
                             : given         ? tr("given")
                                             : tr("none: one pose per frame");
         const QString text =
-            tr("Projected from %1: %2 frame(s) changed, time offset %3 s (%4), model of %5 "
+            tr("Projected from %1: %2 frame(s) changed, time offset %3 s (%4), model of "
+               "%5 "
                "points, %6 review flag(s).")
                 .arg(QString::fromStdString(poses.filename().string()))
                 .arg(changed)
@@ -188,10 +202,11 @@ bool ProjectionRunner::Start(const Request& request) {
                 .arg(how)
                 .arg(result.model_points)
                 .arg(flags) +
-            (changed == 0 ? tr(" Every frame is confirmed or already had these boxes: confirmed "
-                               "frames are never overwritten (Clear Frame them to project "
-                               "there).")
-                          : QString());
+            (changed == 0
+                 ? tr(" Every frame is confirmed or already had these boxes: confirmed "
+                      "frames are never overwritten (Clear Frame them to project "
+                      "there).")
+                 : QString());
         tracking::LogInfo(text.toStdString());
         last_ = result;
         emit message(text);
@@ -219,8 +234,8 @@ void ProjectionRunner::ShowDialog() {
   auto* file = new QToolButton(&dialog);
   file->setText(tr("File…"));
   connect(file, &QToolButton::clicked, &dialog, [&dialog, poses] {
-    const QString chosen = QFileDialog::getOpenFileName(&dialog, tr("Camera poses (TUM trajectory)"),
-                                                        poses->text());
+    const QString chosen = QFileDialog::getOpenFileName(
+        &dialog, tr("Camera poses (TUM trajectory)"), poses->text());
     if (!chosen.isEmpty()) poses->setText(chosen);
   });
   auto* folder = new QToolButton(&dialog);
@@ -247,16 +262,19 @@ void ProjectionRunner::ShowDialog() {
   form->addRow(tr("Time offset (s)"), offset);
   form->addRow(tr("Box margin"), margin);
   const std::vector<tracking::ReferenceBox> references = ReferenceBoxes();
-  const QString uses = references.empty()
-                           ? tr("There is no keyframe with a box yet: draw the object on one to "
-                                "three frames and mark each a keyframe (K).")
-                           : tr("The object is taken from the keyframes %1.").arg(Frames(references));
-  if (!ExecFormDialog(dialog, form,
-                      uses + " " +
-                          tr("Its box is projected into every frame, as <tt>rgbdtrack "
-                             "project</tt> does, and written as unreviewed proposals on the "
-                             "frames that are not confirmed (one undo step). Pose time = frame "
-                             "time + offset; leave the offset empty to estimate it."))) {
+  const QString uses =
+      references.empty()
+          ? tr("There is no keyframe with a box yet: draw the object on one to "
+               "three frames and mark each a keyframe (K).")
+          : tr("The object is taken from the keyframes %1.").arg(Frames(references));
+  if (!ExecFormDialog(
+          dialog,
+          form,
+          uses + " " +
+              tr("Its box is projected into every frame, as <tt>rgbdtrack "
+                 "project</tt> does, and written as unreviewed proposals on the "
+                 "frames that are not confirmed (one undo step). Pose time = frame "
+                 "time + offset; leave the offset empty to estimate it."))) {
     return;
   }
   Request request;
@@ -267,8 +285,9 @@ void ProjectionRunner::ShowDialog() {
     bool number = false;
     const double value = offset_text.toDouble(&number);
     if (!number) {
-      emit failed(tr("Project from camera poses"),
-                  tr("The time offset \"%1\" is not a number of seconds.").arg(offset_text));
+      emit failed(
+          tr("Project from camera poses"),
+          tr("The time offset \"%1\" is not a number of seconds.").arg(offset_text));
       return;
     }
     request.time_offset_s = value;

@@ -38,9 +38,18 @@ tracking::ProjectedObject Frame(int measured, int behind, bool box = true) {
 
 TEST(ProjectionReviewTest, FlagsTheSharePastTheDepthAndTheFastSteps) {
   tracking::ProjectJobResult result;
-  result.frames = {Frame(100, 0),  Frame(100, 10), Frame(100, 26), Frame(100, 25),
-                   Frame(20, 20),  Frame(100, 90, false), Frame(100, 0), Frame(100, 0),
-                   Frame(100, 0),  Frame(100, 0), Frame(100, 0), Frame(100, 0)};
+  result.frames = {Frame(100, 0),
+                   Frame(100, 10),
+                   Frame(100, 26),
+                   Frame(100, 25),
+                   Frame(20, 20),
+                   Frame(100, 90, false),
+                   Frame(100, 0),
+                   Frame(100, 0),
+                   Frame(100, 0),
+                   Frame(100, 0),
+                   Frame(100, 0),
+                   Frame(100, 0)};
   const int n = static_cast<int>(result.frames.size());
   result.has_pose.assign(static_cast<std::size_t>(n), true);
   // Turning 1 degree and moving 1 cm a frame, except: frame 5 turns 4
@@ -66,13 +75,16 @@ TEST(ProjectionReviewTest, FlagsTheSharePastTheDepthAndTheFastSteps) {
   EXPECT_EQ(FramesOf(flags, FlagKind::kFastCamera), (std::vector<int>{5, 8}));
   for (const ReviewFlag& f : flags) EXPECT_EQ(f.status, FlagStatus::kOpen);
   ASSERT_EQ(flags.size(), 3u);
-  EXPECT_EQ(flags[0].message,
-            "26 % of the projected points with depth lie in front of the measured surface (26 "
-            "of 100 points); the bound is 25 %");
-  EXPECT_EQ(flags[1].message,
-            "the camera turned 4.0 degrees and moved 1.0 cm since the previous frame (bounds "
-            "3.0 degrees, 5.0 cm)");
-  EXPECT_NE(flags[2].message.find("turned 1.0 degrees and moved 8.0 cm"), std::string::npos)
+  EXPECT_EQ(
+      flags[0].message,
+      "26 % of the projected points with depth lie in front of the measured surface (26 "
+      "of 100 points); the bound is 25 %");
+  EXPECT_EQ(
+      flags[1].message,
+      "the camera turned 4.0 degrees and moved 1.0 cm since the previous frame (bounds "
+      "3.0 degrees, 5.0 cm)");
+  EXPECT_NE(flags[2].message.find("turned 1.0 degrees and moved 8.0 cm"),
+            std::string::npos)
       << flags[2].message;
 
   ProjectionReviewOptions tight;
@@ -117,32 +129,42 @@ TEST(ProjectionReviewTest, SyntheticSceneFlagsCorruptedPosesAndFastMotion) {
   // the frame before.
   std::vector<int> fast;
   for (int i = 1; i < scene.NumFrames(); ++i) {
-    const Eigen::Isometry3d step = scene.CameraFromWorld(i - 1) * scene.CameraFromWorld(i).inverse();
+    const Eigen::Isometry3d step =
+        scene.CameraFromWorld(i - 1) * scene.CameraFromWorld(i).inverse();
     if (Eigen::AngleAxisd(step.rotation()).angle() > 3.0 * kDeg ||
         step.translation().norm() > 0.05) {
       fast.push_back(i);
     }
   }
-  std::printf("fast frames by the generator: %zu of %d\n", fast.size(), scene.NumFrames());
+  std::printf(
+      "fast frames by the generator: %zu of %d\n", fast.size(), scene.NumFrames());
   EXPECT_EQ(FramesOf(clean, FlagKind::kFastCamera), fast);
 
   // Frames 25-27 with the camera 15 cm to the side of where it was.
-  tracking::testing::WritePerFramePoses(scene, dir / "corrupt", [](int i, Eigen::Isometry3d& p) {
-    if (i >= 25 && i <= 27) p.translation() += p.linear() * Eigen::Vector3d(0.15, 0.0, 0.0);
-  });
-  const auto corrupt = tracking::RunProjectJob(
-      info, tracking::ReadTrajectory(dir / "corrupt", info.Length()), references, options);
+  tracking::testing::WritePerFramePoses(
+      scene, dir / "corrupt", [](int i, Eigen::Isometry3d& p) {
+        if (i >= 25 && i <= 27)
+          p.translation() += p.linear() * Eigen::Vector3d(0.15, 0.0, 0.0);
+      });
+  const auto corrupt =
+      tracking::RunProjectJob(info,
+                              tracking::ReadTrajectory(dir / "corrupt", info.Length()),
+                              references,
+                              options);
   ASSERT_TRUE(corrupt);
   for (int i = 24; i <= 28; ++i) {
     const tracking::ProjectedObject& f = corrupt->frames[static_cast<std::size_t>(i)];
-    std::printf("corrupted run, frame %d: %d of %d measured points past the depth\n", i,
-                f.behind_points, f.measured_points);
+    std::printf("corrupted run, frame %d: %d of %d measured points past the depth\n",
+                i,
+                f.behind_points,
+                f.measured_points);
   }
   const std::vector<ReviewFlag> flags = ReviewProjection(*corrupt);
   EXPECT_EQ(FramesOf(flags, FlagKind::kProjectionDepth), (std::vector<int>{25, 26, 27}));
   std::vector<int> fast_corrupt = fast;
   for (int i : {25, 28}) {
-    if (!std::count(fast_corrupt.begin(), fast_corrupt.end(), i)) fast_corrupt.push_back(i);
+    if (!std::count(fast_corrupt.begin(), fast_corrupt.end(), i))
+      fast_corrupt.push_back(i);
   }
   std::sort(fast_corrupt.begin(), fast_corrupt.end());
   EXPECT_EQ(FramesOf(flags, FlagKind::kFastCamera), fast_corrupt);
@@ -157,12 +179,16 @@ TEST(ProjectionReviewTest, RealCartonFlagsFewFramesOffTheDepth) {
   const std::filesystem::path seq = data / "real" / "tum_fr1_rpy_carton";
   const tracking::SequenceInfo info = tracking::ReadSequenceInfo(seq);
   std::vector<tracking::ReferenceBox> references;
-  for (int frame : {12, 60, 145}) references.push_back({frame, *info.ground_truth[frame]});
+  for (int frame : {12, 60, 145})
+    references.push_back({frame, *info.ground_truth[frame]});
   tracking::ProjectJobOptions options;
   options.projection.margin_px = 2.0;
   options.threads = 2;
-  const auto result = tracking::RunProjectJob(
-      info, tracking::ReadTrajectory(seq / "poses.txt", info.Length()), references, options);
+  const auto result =
+      tracking::RunProjectJob(info,
+                              tracking::ReadTrajectory(seq / "poses.txt", info.Length()),
+                              references,
+                              options);
   ASSERT_TRUE(result);
   std::vector<double> shares;
   for (const tracking::ProjectedObject& f : result->frames) {
@@ -172,15 +198,19 @@ TEST(ProjectionReviewTest, RealCartonFlagsFewFramesOffTheDepth) {
   }
   std::sort(shares.begin(), shares.end());
   ASSERT_GT(shares.size(), 80u);
-  std::printf("carton: share past the depth median %.3f, 90th percentile %.3f, max %.3f over %zu "
-              "frames\n",
-              shares[shares.size() / 2], shares[shares.size() * 9 / 10], shares.back(),
-              shares.size());
+  std::printf(
+      "carton: share past the depth median %.3f, 90th percentile %.3f, max %.3f over %zu "
+      "frames\n",
+      shares[shares.size() / 2],
+      shares[shares.size() * 9 / 10],
+      shares.back(),
+      shares.size());
   const std::vector<ReviewFlag> flags = ReviewProjection(*result);
   const std::vector<int> off = FramesOf(flags, FlagKind::kProjectionDepth);
   const std::vector<int> fast = FramesOf(flags, FlagKind::kFastCamera);
   std::printf("carton: %zu frame(s) off the depth, %zu fast\n", off.size(), fast.size());
-  for (const ReviewFlag& f : flags) std::printf("  %d %s: %s\n", f.frame, ToString(f.kind), f.message.c_str());
+  for (const ReviewFlag& f : flags)
+    std::printf("  %d %s: %s\n", f.frame, ToString(f.kind), f.message.c_str());
   // A right projection is flagged on few frames: a reviewer's list, not
   // the whole sequence.
   EXPECT_LE(off.size(), 10u);

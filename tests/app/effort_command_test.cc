@@ -18,15 +18,16 @@ TEST(EffortCommandTest, ProjectPrintsBothFiguresAndRefusesMissingPoses) {
   TempDir dir;
   const tracking::SynthSpec spec = tracking::testing::StaticTargetSpec(40);
   ASSERT_TRUE(tracking::WriteSynthSequence(spec, dir / "data" / spec.name));
-  tracking::testing::WriteTumTrajectory(tracking::SynthScene(spec), 0.02,
-                                        dir / "data" / spec.name / "poses.txt", 0.0);
+  tracking::testing::WriteTumTrajectory(
+      tracking::SynthScene(spec), 0.02, dir / "data" / spec.name / "poses.txt", 0.0);
   tracking::WriteManifest(dir / "data" / "manifest.json", {{spec.name, {"rigid"}}});
   const std::string base =
       "effort --tracker csrt --dataset " + (dir / "data").string() + " --threads 2";
 
   const CommandRun run = RunRgbdtrack(base + " --project poses.txt");
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_NE(run.out.find("tracker proposing: corrections per 100 frames: "), std::string::npos)
+  EXPECT_NE(run.out.find("tracker proposing: corrections per 100 frames: "),
+            std::string::npos)
       << run.out;
   EXPECT_NE(run.out.find("projection from camera poses (poses.txt, 3 drawn boxes"),
             std::string::npos)
@@ -36,7 +37,8 @@ TEST(EffortCommandTest, ProjectPrintsBothFiguresAndRefusesMissingPoses) {
   const std::string key = "\ncorrections per 100 frames: ";
   const std::size_t at = run.out.rfind(key);
   ASSERT_NE(at, std::string::npos) << run.out;
-  EXPECT_EQ(run.out.find('\n', at + key.size()), run.out.size() - 1) << "not the last line";
+  EXPECT_EQ(run.out.find('\n', at + key.size()), run.out.size() - 1)
+      << "not the last line";
   const double figure = std::stod(run.out.substr(at + key.size()));
   EXPECT_GE(figure, 5.0);
   EXPECT_LE(figure, 7.5) << run.out;

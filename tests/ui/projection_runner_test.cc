@@ -57,8 +57,8 @@ class ProjectionRunnerTest : public ::testing::Test {
     seq = dir / "static_box";
     ASSERT_TRUE(tracking::WriteSynthSequence(spec, seq));
     // The poses on the frames' own clock, stamped 40 ms late.
-    tracking::testing::WriteTumTrajectory(tracking::SynthScene(spec), kLag, seq / "poses.txt",
-                                          0.0);
+    tracking::testing::WriteTumTrajectory(
+        tracking::SynthScene(spec), kLag, seq / "poses.txt", 0.0);
     truth = tracking::ReadSequenceInfo(seq).ground_truth;
     ASSERT_EQ(truth.size(), static_cast<std::size_t>(kFrames));
     ASSERT_TRUE(window.OpenSequence(Q(seq)));
@@ -94,7 +94,8 @@ TEST_F(ProjectionRunnerTest, TheActionProjectsTheKeyframesBoxesIntoEveryFrame) {
   window.controller()->SetIndex(30);
   ASSERT_TRUE(window.annotation()->SetBox(corrected));
   EXPECT_EQ(runner()->ReferenceBoxes().size(), 3u);
-  EXPECT_EQ(Str(runner()->SuggestedPoses()), (seq / "poses.txt").lexically_normal().string());
+  EXPECT_EQ(Str(runner()->SuggestedPoses()),
+            (seq / "poses.txt").lexically_normal().string());
   const std::string undo_before = session()->UndoLabel();
 
   QSignalSpy projected(runner(), &ProjectionRunner::projected);
@@ -153,10 +154,15 @@ TEST_F(ProjectionRunnerTest, TheActionProjectsTheKeyframesBoxesIntoEveryFrame) {
       good += iou >= 0.9 ? 1 : 0;
     }
   }
-  std::printf("GUI projection: offset %.4f s, IoU >= 0.9 on %d of %d visible frames, mean IoU "
-              "%.3f, presence differs on %d, %d flag(s)\n",
-              result.time_offset_s, good, visible, visible > 0 ? sum_iou / visible : 0.0,
-              presence_differs, projected.at(0).at(1).toInt());
+  std::printf(
+      "GUI projection: offset %.4f s, IoU >= 0.9 on %d of %d visible frames, mean IoU "
+      "%.3f, presence differs on %d, %d flag(s)\n",
+      result.time_offset_s,
+      good,
+      visible,
+      visible > 0 ? sum_iou / visible : 0.0,
+      presence_differs,
+      projected.at(0).at(1).toInt());
   ASSERT_GT(visible, 25);
   EXPECT_GE(good, std::ceil(0.95 * visible));
   EXPECT_EQ(presence_differs, 0);
@@ -195,11 +201,13 @@ TEST_F(ProjectionRunnerTest, WithoutUsableKeyframesOrPosesNothingStarts) {
   const ProjectionRunner::Request request{Q(seq / "poses.txt"), std::nullopt, 0.0};
   EXPECT_FALSE(runner()->Start(request));  // no keyframe
   ASSERT_EQ(failed.count(), 1);
-  EXPECT_TRUE(failed.at(0).at(1).toString().contains("keyframe")) << Str(failed.at(0).at(1).toString());
+  EXPECT_TRUE(failed.at(0).at(1).toString().contains("keyframe"))
+      << Str(failed.at(0).at(1).toString());
   for (int frame : {0, 10, 19, 33}) DrawKeyframe(frame, *truth[frame]);
   EXPECT_FALSE(runner()->Start(request));  // four
   ASSERT_EQ(failed.count(), 2);
-  EXPECT_TRUE(failed.at(1).at(1).toString().contains("there are 4 (frames 1, 11, 20, 34)"))
+  EXPECT_TRUE(
+      failed.at(1).at(1).toString().contains("there are 4 (frames 1, 11, 20, 34)"))
       << Str(failed.at(1).at(1).toString());
   window.controller()->SetIndex(10);
   ASSERT_TRUE(window.annotation()->ToggleKeyframe());
@@ -212,7 +220,8 @@ TEST_F(ProjectionRunnerTest, WithoutUsableKeyframesOrPosesNothingStarts) {
 TEST_F(ProjectionRunnerTest, ABadPosesFileIsAnErrorNamingItAndChangesNothing) {
   for (int frame : {0, 19}) DrawKeyframe(frame, *truth[frame]);
   const auto bad = dir / "bad_poses.txt";
-  test::WriteFile(bad, "# timestamp tx ty tz qx qy qz qw\n0.0 0 0 0 0 0 0 1\n0.1 0 0 x 0 0 0 1\n");
+  test::WriteFile(
+      bad, "# timestamp tx ty tz qx qy qz qw\n0.0 0 0 0 0 0 0 1\n0.1 0 0 x 0 0 0 1\n");
   const annotation::AnnotationTrack before = session()->track();
   QSignalSpy finished(window.jobs(), &JobRunner::finished);
   QSignalSpy failed(runner(), &ProjectionRunner::failed);

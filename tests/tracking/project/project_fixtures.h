@@ -78,9 +78,17 @@ inline void WriteTumTrajectory(const SynthScene& scene,
     const Eigen::Quaterniond q(world_from_camera.linear());
     const Eigen::Vector3d t = world_from_camera.translation();
     char line[256];
-    std::snprintf(line, sizeof line, "%.6f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n",
-                  clock_origin_s + i / scene.Spec().fps + pose_lag_s, t.x(), t.y(), t.z(),
-                  q.x(), q.y(), q.z(), q.w());
+    std::snprintf(line,
+                  sizeof line,
+                  "%.6f %.9f %.9f %.9f %.12f %.12f %.12f %.12f\n",
+                  clock_origin_s + i / scene.Spec().fps + pose_lag_s,
+                  t.x(),
+                  t.y(),
+                  t.z(),
+                  q.x(),
+                  q.y(),
+                  q.z(),
+                  q.w());
     text += line;
   }
   rgbd::test::WriteFile(file, text);
@@ -100,7 +108,12 @@ inline void WritePerFramePoses(
     std::string text;
     for (int r = 0; r < 4; ++r) {
       char row[160];
-      std::snprintf(row, sizeof row, "%.12f %.12f %.12f %.12f\n", m(r, 0), m(r, 1), m(r, 2),
+      std::snprintf(row,
+                    sizeof row,
+                    "%.12f %.12f %.12f %.12f\n",
+                    m(r, 0),
+                    m(r, 1),
+                    m(r, 2),
                     m(r, 3));
       text += row;
     }
