@@ -85,10 +85,6 @@ double CorrectionsPerHundredFrames(const std::vector<EffortResult>& results) {
   return frames > 0 ? 100.0 * static_cast<double>(corrections) / static_cast<double>(frames) : 0.0;
 }
 
-}  // namespace rgbd::annotation
-
-namespace rgbd::annotation {
-
 std::vector<int> ChooseReferenceFrames(const std::vector<MaybeBox>& truth, int count) {
   std::vector<int> with_box;
   for (int i = 0; i < static_cast<int>(truth.size()); ++i) {

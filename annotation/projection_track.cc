@@ -8,12 +8,12 @@ AnnotationTrack TrackFromProjection(const tracking::ProjectJobResult& result,
                                     const std::vector<tracking::ReferenceBox>& references,
                                     const tracking::ProjectionOptions& options) {
   const int n = static_cast<int>(result.frames.size());
-  if (result.has_pose.size() != result.frames.size()) {
-    throw std::invalid_argument("TrackFromProjection: has_pose and frames differ in length");
+  if (result.poses.size() != result.frames.size()) {
+    throw std::invalid_argument("TrackFromProjection: poses and frames differ in length");
   }
   AnnotationTrack track(n);
   for (int i = 0; i < n; ++i) {
-    if (!result.has_pose[static_cast<std::size_t>(i)]) continue;
+    if (!result.poses[static_cast<std::size_t>(i)]) continue;
     const tracking::ProjectedObject& frame = result.frames[static_cast<std::size_t>(i)];
     FrameAnnotation annotation;
     annotation.provenance = Provenance::kUnreviewedProposal;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "tracking/core/box.h"
+#include "tracking/core/text_io.h"
 #include "tracking/trackers/depth_model.h"
 
 namespace rgbd::annotation {
@@ -22,12 +23,6 @@ constexpr FlagKind kAllKinds[] = {FlagKind::kOverlapJump,
 static_assert(sizeof(kAllKinds) / sizeof(kAllKinds[0]) == kFlagKindCount);
 constexpr FlagStatus kAllStatuses[] = {
     FlagStatus::kOpen, FlagStatus::kResolved, FlagStatus::kDismissed};
-
-std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char text[200];
-  std::snprintf(text, sizeof(text), format, a, b, c);
-  return text;
-}
 
 double Median(std::vector<double> values) {
   const std::size_t mid = values.size() / 2;
@@ -77,8 +72,10 @@ std::string SizeSpike(const tracking::Box& box,
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
       worst = std::string(m.name) +
-              Format(" %.2fx the neighbours' median (%.3g vs %.3g)",
-                     m.value / m.median, m.value, m.median);
+              tracking::FormatDoubles(" %.2fx the neighbours' median (%.3g vs %.3g)",
+                                      m.value / m.median,
+                                      m.value,
+                                      m.median);
     }
   }
   return worst;
@@ -242,8 +239,9 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
     if (i > 0 && track.At(i - 1).box) {
       const double iou = tracking::Iou(*track.At(i - 1).box, box);
       if (iou < options.min_neighbour_iou) {
-        flag(i, FlagKind::kOverlapJump,
-             Format("IoU %.3f with the previous frame", iou));
+        flag(i,
+             FlagKind::kOverlapJump,
+             tracking::FormatDoubles("IoU %.3f with the previous frame", iou));
       }
     }
 
@@ -257,8 +255,10 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
     }
 
     if (valid[i] && *valid[i] < options.min_valid_depth) {
-      flag(i, FlagKind::kMissingDepth,
-           Format("only %.0f%% of the box has depth", 100.0 * *valid[i]));
+      flag(
+          i,
+          FlagKind::kMissingDepth,
+          tracking::FormatDoubles("only %.0f%% of the box has depth", 100.0 * *valid[i]));
     }
 
     if (modes[i].IsValid()) {
@@ -271,9 +271,13 @@ std::optional<std::vector<ReviewFlag>> RunReview(const ReviewInput& input,
         const double diff = std::abs(modes[i].mean_mm - median);
         if (diff > options.depth_sigmas * modes[i].sigma_mm &&
             diff > options.depth_relative * median) {
-          flag(i, FlagKind::kDepthDisagreement,
-               Format("depth %.0f mm, the neighbours' %.0f mm (sigma %.0f)",
-                      modes[i].mean_mm, median, modes[i].sigma_mm));
+          flag(i,
+               FlagKind::kDepthDisagreement,
+               tracking::FormatDoubles(
+                   "depth %.0f mm, the neighbours' %.0f mm (sigma %.0f)",
+                   modes[i].mean_mm,
+                   median,
+                   modes[i].sigma_mm));
         }
       }
     }

@@ -13,6 +13,7 @@
 #include "annotation/effort.h"
 #include "app/command.h"
 #include "app/progress_bar.h"
+#include "tracking/core/text_io.h"
 #include "tracking/io/dataset.h"
 #include "tracking/io/poses.h"
 #include "tracking/io/sequence.h"
@@ -31,12 +32,6 @@ struct EffortCommandOptions {
   int drawn = 3;
   int threads = 0;
 };
-
-std::string Format(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
 
 int RunEffort(const EffortCommandOptions& options) {
   // Fails early, before any sequence is read, for an unknown name.
@@ -93,18 +88,23 @@ int RunEffort(const EffortCommandOptions& options) {
                   p.PerHundredFrames());
     }
   }
-  std::cout << "tracker " << tracking::CreateTracker(options.tracker)->Name() << ", accept at overlap >= "
-            << Format("%.2f", options.accept) << "\n";
+  std::cout << "tracker " << tracking::CreateTracker(options.tracker)->Name()
+            << ", accept at overlap >= "
+            << tracking::FormatDoubles("%.2f", options.accept) << "\n";
   if (project) {
     std::cout << "tracker proposing: corrections per 100 frames: "
-              << Format("%.2f", annotation::CorrectionsPerHundredFrames(results)) << "\n";
+              << tracking::FormatDoubles("%.2f",
+                                         annotation::CorrectionsPerHundredFrames(results))
+              << "\n";
     std::cout << "projection from camera poses (" << options.project << ", " << options.drawn
               << " drawn box" << (options.drawn == 1 ? "" : "es")
               << "; the drawn boxes beyond the first count as corrections):\n";
     results = projected;
   }
   std::cout << "corrections per 100 frames: "
-            << Format("%.2f", annotation::CorrectionsPerHundredFrames(results)) << "\n";
+            << tracking::FormatDoubles("%.2f",
+                                       annotation::CorrectionsPerHundredFrames(results))
+            << "\n";
   return 0;
 }
 

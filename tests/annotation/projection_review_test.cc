@@ -51,7 +51,6 @@ TEST(ProjectionReviewTest, FlagsTheSharePastTheDepthAndTheFastSteps) {
                    Frame(100, 0),
                    Frame(100, 0)};
   const int n = static_cast<int>(result.frames.size());
-  result.has_pose.assign(static_cast<std::size_t>(n), true);
   // Turning 1 degree and moving 1 cm a frame, except: frame 5 turns 4
   // degrees, frame 8 moves 8 cm, frame 10 has no pose (so neither 10 nor 11
   // is compared with its predecessor, though 11 jumps back).
@@ -64,7 +63,6 @@ TEST(ProjectionReviewTest, FlagsTheSharePastTheDepthAndTheFastSteps) {
     result.poses.push_back(pose);
   }
   result.poses[10].reset();
-  result.has_pose[10] = false;
   result.poses[11]->translation() += Eigen::Vector3d(0.5, 0, 0);
 
   const std::vector<ReviewFlag> flags = ReviewProjection(result);

@@ -20,7 +20,8 @@ TEST(ProjectionTrackTest, StatesFollowTheProjection) {
   const tracking::Box drawn{11, 21, 29, 39};
   result.frames = {Frame(a, 900), Frame(a, 500, true), Frame(std::nullopt, 600),
                    Frame(std::nullopt, 5), Frame(std::nullopt, 0), Frame(a, 900)};
-  result.has_pose = {true, true, true, true, false, true};
+  const Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  result.poses = {pose, pose, pose, pose, std::nullopt, pose};
   const AnnotationTrack track = TrackFromProjection(result, {{5, drawn}});
   ASSERT_EQ(track.Length(), 6);
   EXPECT_EQ(track.At(0).visibility, Visibility::kVisible);
@@ -38,7 +39,7 @@ TEST(ProjectionTrackTest, StatesFollowTheProjection) {
   EXPECT_TRUE(track.At(5).keyframe);
 
   EXPECT_THROW(TrackFromProjection(result, {{6, drawn}}), std::invalid_argument);
-  result.has_pose.pop_back();
+  result.poses.pop_back();
   EXPECT_THROW(TrackFromProjection(result, {}), std::invalid_argument);
 }
 

@@ -1,11 +1,12 @@
 #include "tracking/core/text_io.h"
 
 #include <algorithm>
-#include <cctype>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -401,6 +402,12 @@ std::string FormatNumber(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
+}
+
+std::string FormatDoubles(const char* format, double a, double b, double c) {
+  char text[256];
+  std::snprintf(text, sizeof(text), format, a, b, c);
+  return text;
 }
 
 std::string JoinNumbers(std::initializer_list<double> values) {

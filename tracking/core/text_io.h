@@ -102,6 +102,11 @@ bool IsZeroBoxRow(const double* four, const std::filesystem::path& file, int lin
 // otherwise the shortest text that reads back as the same double.
 std::string FormatNumber(double value);
 
+// `format` (printf's, with up to three double conversions) applied to a,
+// b, c, for messages and reports: FormatDoubles("%.1f of %.0f", 2.5, 7).
+// The text stops at 255 characters.
+std::string FormatDoubles(const char* format, double a, double b = 0.0, double c = 0.0);
+
 // FormatNumber of each value, separated by commas: "12,7.5,NaN".
 std::string JoinNumbers(std::initializer_list<double> values);
 

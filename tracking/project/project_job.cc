@@ -115,7 +115,6 @@ std::optional<ProjectJobResult> RunProjectJob(const SequenceInfo& info,
   // 3. Every frame.
   const int n = info.Length();
   result.frames.assign(static_cast<std::size_t>(n), {});
-  std::vector<char> posed(static_cast<std::size_t>(n), 0);
   result.poses.assign(static_cast<std::size_t>(n), std::nullopt);
   const bool done = ParallelFor(
       n, options.threads,
@@ -126,7 +125,6 @@ std::optional<ProjectJobResult> RunProjectJob(const SequenceInfo& info,
           result.frames[static_cast<std::size_t>(i)].model_points = model.Size();
           return true;
         }
-        posed[static_cast<std::size_t>(i)] = 1;
         result.poses[static_cast<std::size_t>(i)] = pose;
         result.frames[static_cast<std::size_t>(i)] =
             ProjectObject(model, LoadDepth(info, i), *pose, info.camera, options.projection);
@@ -134,7 +132,6 @@ std::optional<ProjectJobResult> RunProjectJob(const SequenceInfo& info,
       },
       [&](double f) { return report(0.15 + 0.85 * f); });
   if (!done) return std::nullopt;
-  result.has_pose.assign(posed.begin(), posed.end());
   return result;
 }
 

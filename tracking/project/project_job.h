@@ -49,11 +49,10 @@ struct ProjectJobResult {
   int model_points = 0;
   // Object pixels segmented in each reference box, in the order given.
   std::vector<int> reference_pixels;
-  // One per frame; a frame without a pose has no box and pose_frames false.
+  // One per frame; a frame without a pose has no box.
   std::vector<ProjectedObject> frames;
-  std::vector<bool> has_pose;
-  // Each frame's camera pose (world_from_camera, at its colour time), none
-  // where has_pose is false.
+  // Each frame's camera pose (world_from_camera, at its colour time); none
+  // for a frame the trajectory does not cover.
   std::vector<std::optional<Eigen::Isometry3d>> poses;
 };
 

@@ -650,21 +650,19 @@ bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvi
   // The candidate's own depth: the target may have moved in depth while
   // hidden, but it is not the occluder.
   if (e.checked_depth && (!e.depth_valid || e.depth_change > 0.35 || e.at_occluder)) return false;
-  // A sure detection at the target's own depth is the target coming out
-  // from behind the occluder, however little of it shows yet and however
-  // much of the occluder's (loose) box it shares.
+  // At the target's own depth: not the occluder, whatever its overlap with
+  // the occluder's (loose) box.
+  const bool own_depth = e.checked_depth && e.depth_valid &&
+                         e.depth_change < options.recover_overlap_waiver_depth_change;
+  // A sure detection there is the target coming out from behind the
+  // occluder, however little of it shows yet.
   constexpr double kMinSureShare = 0.1;
-  if (e.detector >= options.recover_sure_confidence && e.checked_depth && e.depth_valid &&
-      e.depth_change < options.recover_overlap_waiver_depth_change &&
+  if (own_depth && e.detector >= options.recover_sure_confidence &&
       e.visible_share >= kMinSureShare) {
     return true;
   }
   if (e.visible_share < options.recover_min_area) return false;
-  if (e.checked_depth && e.depth_valid &&
-      e.depth_change < options.recover_overlap_waiver_depth_change) {
-    return true;
-  }
-  return e.occluder_overlap <= options.recover_max_occluder_overlap;
+  return own_depth || e.occluder_overlap <= options.recover_max_occluder_overlap;
 }
 
 TrackResult BaselineTracker::WhileOccluded(const RgbdFrame& frame) const {

@@ -368,14 +368,24 @@ TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
 // being taken for the target; a candidate whose own depth is the target's
 // (within 10 %) and not the occluder's passes whatever its overlap with the
 // occluder's box (a loose box, or one left behind by a moving occluder).
-TEST(BaselineTrackerTest, RecoveryWaivesTheOccluderOverlapOnTheTargetsOwnDepth) {
+// A candidate's recovery evidence with its own depth fitted and valid.
+RecoveryEvidence DepthCheckedEvidence(double detector,
+                                      double depth_change,
+                                      double visible_share,
+                                      double occluder_overlap) {
   RecoveryEvidence e;
-  e.detector = 0.55;  // above recover_min_confidence, below recover_sure_confidence
+  e.detector = detector;
   e.checked_depth = true;
   e.depth_valid = true;
-  e.visible_share = 0.8;
-  e.occluder_overlap = 0.7;
-  e.depth_change = 0.05;
+  e.depth_change = depth_change;
+  e.visible_share = visible_share;
+  e.occluder_overlap = occluder_overlap;
+  return e;
+}
+
+TEST(BaselineTrackerTest, RecoveryWaivesTheOccluderOverlapOnTheTargetsOwnDepth) {
+  // c_d above recover_min_confidence, below recover_sure_confidence.
+  RecoveryEvidence e = DepthCheckedEvidence(0.55, 0.05, 0.8, 0.7);
   BaselineOptions options = BaselineVariant("rgbdocc");
   EXPECT_TRUE(PassesHandSetRecoveryTest(options, e));
   options.recover_overlap_waiver_depth_change = 0.0;  // the test before the waiver
@@ -402,13 +412,7 @@ TEST(BaselineTrackerTest, RecoveryWaivesTheOccluderOverlapOnTheTargetsOwnDepth) 
 // target's (4 % off), but only 15 % of the target's area shows at that
 // depth and the occluder's box still covers 72 % of it.
 TEST(BaselineTrackerTest, RecoveryTakesASureDetectionAtTheTargetsDepthWithLittleInView) {
-  RecoveryEvidence e;
-  e.detector = 0.63;
-  e.checked_depth = true;
-  e.depth_valid = true;
-  e.depth_change = 0.04;
-  e.visible_share = 0.15;
-  e.occluder_overlap = 0.72;
+  RecoveryEvidence e = DepthCheckedEvidence(0.63, 0.04, 0.15, 0.72);
   BaselineOptions options = BaselineVariant("rgbdocc");
   EXPECT_TRUE(PassesHandSetRecoveryTest(options, e));
   options.recover_sure_confidence = 1.0;  // the test before: too little in view
