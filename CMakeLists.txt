@@ -22,6 +22,14 @@ include(Dependencies)
 include(RgbdHelpers)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+# LLVM's linker (Debian package lld, scripts/install_deps.sh) when present:
+# linking the ~100 test programs is a sixth of a build with GNU ld, a third
+# of that with lld. The programs are the same either way.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld RGBD_HAVE_LLD)
+if(RGBD_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wshadow=local>)
 else()

@@ -13,4 +13,5 @@ add_library(rgbd_annotation
   projection_track.cc
   projection_review.cc
 )
+rgbd_precompile_headers(rgbd_annotation)
 target_link_libraries(rgbd_annotation PUBLIC rgbd_tracking)

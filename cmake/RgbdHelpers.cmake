@@ -38,4 +38,25 @@ function(rgbd_test)
   if(ARG_LABELS)
     set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}")
   endif()
+  # Leak detection stays on for the core; Qt's platform plugins and
+  # fontconfig keep process-lifetime allocations that are not ours, so the
+  # GUI tests run without it (memory errors are still caught).
+  list(FIND RGBD_TEST_COSTS ${ARG_NAME} cost_at)
+  if(cost_at GREATER_EQUAL 0)
+    math(EXPR cost_at "${cost_at} + 1")
+    list(GET RGBD_TEST_COSTS ${cost_at} cost)
+    set_tests_properties(${ARG_NAME} PROPERTIES COST ${cost})
+  endif()
+  if(RGBD_SANITIZE AND "gui" IN_LIST ARG_LABELS)
+    set_property(TEST ${ARG_NAME} APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+endfunction()
+
+# rgbd_precompile_headers(<target>)
+# The standard and OpenCV headers nearly every source of the Qt-free
+# libraries includes, parsed once a library instead of once a file.
+function(rgbd_precompile_headers target)
+  target_precompile_headers(${target} PRIVATE
+    <algorithm> <cmath> <cstdint> <filesystem> <functional> <memory> <optional>
+    <stdexcept> <string> <utility> <vector> <opencv2/core.hpp>)
 endfunction()

@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config
+  # LLVM's linker: links the ~100 test programs in a third of ld's time
+  lld
   # core
   libopencv-dev libopencv-contrib-dev libeigen3-dev liblinear-dev libvlfeat-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libpng-dev libjpeg-dev

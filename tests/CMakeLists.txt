@@ -20,6 +20,25 @@ add_library(rgbd_test_main STATIC test_main.cc)
 target_link_libraries(rgbd_test_main PUBLIC GTest::gtest opencv_core)
 target_compile_definitions(rgbd_test_main PRIVATE RGBD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# ctest -j starts the tests of highest COST first; without it a fresh build
+# runs them in the order above and can end on one long test alone. The
+# seconds each took in the sanitizer build (.ci/run), where it matters most;
+# rgbd_test (cmake/RgbdHelpers.cmake) sets them (and tests/app the shell
+# script's, app_sharded_benchmark_test's: 36).
+set(RGBD_TEST_COSTS
+  tracking_trackers_baseline_tracker_test 155
+  annotation_effort_test 95
+  app_convert_command_test 76
+  ui_main_window_test 48
+  tracking_synth_synth_suite_test 29
+  app_effort_command_test 27
+  app_tune_command_test 24
+  tracking_tune_config_evaluation_test 22
+  app_cli_test 21
+  tracking_trackers_opencv_trackers_test 19
+  tracking_tune_tune_job_test 18
+  app_track_command_test 17)
+
 add_subdirectory(tracking)
 add_subdirectory(annotation)
 add_subdirectory(app)
@@ -32,3 +51,4 @@ endif()
 # The include lines follow the layering of DESIGN.md section 1.
 add_test(NAME layering_test
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
+

@@ -61,3 +61,4 @@ add_dependencies(app_effort_command_test rgbdtrack)
 add_test(NAME app_sharded_benchmark_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sharded_benchmark_test.sh
                  $<TARGET_FILE:rgbdtrack> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_sharded_benchmark_test PROPERTIES COST 36)

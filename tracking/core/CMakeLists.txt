@@ -11,6 +11,7 @@ add_library(rgbd_tracking_core
   text_io.cc
   thread_rand.cc
 )
+rgbd_precompile_headers(rgbd_tracking_core)
 target_link_libraries(rgbd_tracking_core
   PUBLIC
     opencv_core

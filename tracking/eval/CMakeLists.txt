@@ -5,6 +5,7 @@ add_library(rgbd_tracking_eval
   eval_staging.cc
   failure_spans.cc
 )
+rgbd_precompile_headers(rgbd_tracking_eval)
 target_link_libraries(rgbd_tracking_eval
   PUBLIC
     rgbd_tracking_io

@@ -16,6 +16,7 @@ add_library(rgbd_tracking_io
   tum_format.cc
   vot_format.cc
 )
+rgbd_precompile_headers(rgbd_tracking_io)
 target_link_libraries(rgbd_tracking_io
   PUBLIC
     rgbd_tracking_core

@@ -6,6 +6,7 @@ add_library(rgbd_tracking_project
   project_job.cc
   time_offset.cc
 )
+rgbd_precompile_headers(rgbd_tracking_project)
 target_link_libraries(rgbd_tracking_project
   PUBLIC
     rgbd_tracking_io

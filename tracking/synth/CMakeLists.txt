@@ -14,6 +14,7 @@ add_library(rgbd_tracking_synth
   synth_spec.cc
   synth_suite.cc
 )
+rgbd_precompile_headers(rgbd_tracking_synth)
 target_link_libraries(rgbd_tracking_synth
   PUBLIC
     rgbd_tracking_io

@@ -14,6 +14,7 @@ add_library(rgbd_tracking_trackers
   track_job.cc
   tracker.cc
 )
+rgbd_precompile_headers(rgbd_tracking_trackers)
 target_link_libraries(rgbd_tracking_trackers
   PUBLIC
     rgbd_tracking_io

@@ -6,6 +6,7 @@ add_library(rgbd_tracking_tune
   recovery_fit.cc
   tune_job.cc
 )
+rgbd_precompile_headers(rgbd_tracking_tune)
 target_link_libraries(rgbd_tracking_tune
   PUBLIC
     rgbd_tracking_trackers
