@@ -1,5 +1,6 @@
 add_executable(rgbdtrack
   main.cc
+  dataset_flags.cc
   progress_bar.cc
   synth_command.cc
   annotate_command.cc

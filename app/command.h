@@ -4,6 +4,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace rgbd::app {
@@ -25,5 +26,12 @@ void RegisterConvertCommand(CLI::App& app, Action& action);
 void RegisterKeysCommand(CLI::App& app, Action& action);
 void RegisterProjectCommand(CLI::App& app, Action& action);
 void RegisterAnnotateCommand(CLI::App& app, Action& action, int& argc, char** argv);
+
+// --follow-links, the one flag of every command that reads a dataset
+// (tracking::ReadDataset): sequence folders that are symlinks to folders
+// outside the dataset folder are read instead of refused
+// (tracking::DatasetOptions::follow_links). `with` prefixes the help text,
+// e.g. "With --dataset: "; empty when the command always reads a dataset.
+CLI::Option* AddFollowLinksFlag(CLI::App* sub, bool* follow_links, const char* with = "");
 
 }  // namespace rgbd::app

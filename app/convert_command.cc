@@ -47,6 +47,7 @@ struct ConvertOptions {
   int threads = 1;
   bool force = false;
   bool confirmed_only = false;
+  bool follow_links = false;  // --dataset
 };
 
 // One sequence's conversion, planned (and checked) before anything is written.
@@ -324,7 +325,10 @@ int RunOne(const ConvertOptions& options) {
 int RunDataset(const ConvertOptions& options) {
   const GroundTruthFormat to = *annotation::ParseGroundTruthFormat(options.to);
   const std::optional<GroundTruthFormat> from = ParseFrom(options.from);
-  const tracking::Dataset dataset = tracking::ReadDataset(options.dataset);
+  tracking::DatasetOptions dataset_options;
+  dataset_options.follow_links = options.follow_links;
+  const tracking::Dataset dataset =
+      tracking::ReadDataset(options.dataset, dataset_options);
   const fs::path out = options.out;
   std::vector<Conversion> conversions;
   for (const tracking::DatasetSequence& sequence : dataset.sequences) {
@@ -462,6 +466,7 @@ void RegisterConvertCommand(CLI::App& app, Action& action) {
                   "With --dataset: sequences converted in parallel (0: one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  AddFollowLinksFlag(sub, &options->follow_links, "With --dataset: ");
   sub->callback([&action, options] {
     Validate(*options);
     action = [options] {

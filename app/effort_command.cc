@@ -31,12 +31,16 @@ struct EffortCommandOptions {
   std::string project;
   int drawn = 3;
   int threads = 0;
+  bool follow_links = false;
 };
 
 int RunEffort(const EffortCommandOptions& options) {
   // Fails early, before any sequence is read, for an unknown name.
   tracking::CreateTracker(options.tracker);
-  const tracking::Dataset dataset = tracking::ReadDataset(options.dataset);
+  tracking::DatasetOptions dataset_options;
+  dataset_options.follow_links = options.follow_links;
+  const tracking::Dataset dataset =
+      tracking::ReadDataset(options.dataset, dataset_options);
   annotation::EffortOptions effort;
   effort.accept_iou = options.accept;
   annotation::ProjectionEffortOptions projection;
@@ -121,6 +125,7 @@ void RegisterEffortCommand(CLI::App& app, Action& action) {
   cmd->add_option("--dataset", options->dataset,
                   "Dataset folder: DIR/<seq>/ with ground truth and DIR/manifest.json")
       ->required();
+  AddFollowLinksFlag(cmd, &options->follow_links);
   cmd->add_option("--accept", options->accept,
                   "A proposal is accepted when its overlap with the ground truth is at least this")
       ->check(CLI::Range(0.01, 1.0))

@@ -39,6 +39,7 @@ struct EvalOptions {
   std::vector<std::string> merge;
   bool allow_missing = false;
   bool derive_speed = false;
+  bool follow_links = false;
   double fast_speed = tracking::DatasetOptions().fast_speed;
   int threads = 0;
 };
@@ -105,6 +106,7 @@ int RunEval(const EvalOptions& options) {
     job.evaluation.comparison = *tracking::ParseSuccessComparison(options.comparison);
     job.dataset.derive_speed = options.derive_speed;
     job.dataset.fast_speed = options.fast_speed;
+    job.dataset.follow_links = options.follow_links;
     if (!options.shard.empty()) job.shard = *tracking::ParseShard(options.shard);
     job.allow_missing = options.allow_missing;
     job.num_threads = options.threads;
@@ -200,6 +202,7 @@ void RegisterEvalCommand(CLI::App& app, Action& action) {
          "which a sequence is fast")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  AddFollowLinksFlag(sub, &options->follow_links);
   sub->add_option("--threads", options->threads, "Worker threads (0: one per core)")
       ->check(CLI::NonNegativeNumber);
   sub->callback([&action, options] {

@@ -33,6 +33,7 @@ struct TrackOptions {
   std::string trace;  // a FILE (--sequence) or TRACEDIR (--dataset); empty: none
   std::string shard;  // "i/N" (--dataset); empty: every sequence
   int threads = 1;
+  bool follow_links = false;  // --dataset
   std::string init;     // "x,y,w,h"; empty: the sequence's
   int init_frame = 0;
 };
@@ -157,6 +158,7 @@ int RunDataset(const TrackOptions& options) {
   job.trackers = options.trackers;
   job.results_dir = options.out;
   job.trace_dir = options.trace;
+  job.dataset.follow_links = options.follow_links;
   if (!options.shard.empty()) job.shard = *tracking::ParseShard(options.shard);
   job.num_threads = options.threads;
   job.create_tracker = TrackerFactoryFor(options);
@@ -233,6 +235,7 @@ void RegisterTrackCommand(CLI::App& app, Action& action) {
                   "With --dataset: sequences tracked in parallel (0: one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  AddFollowLinksFlag(sub, &options->follow_links, "With --dataset: ");
   sub->add_option("--init",
                   options->init,
                   "With --sequence: the box to start from, x,y,w,h in pixels (default: "

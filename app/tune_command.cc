@@ -34,6 +34,7 @@ struct TuneOptions {
   int sequences = 0;
   int threads = 2;
   int fit_recovery = 0;
+  bool follow_links = false;
   bool list = false;
 };
 
@@ -83,6 +84,7 @@ int Run(const TuneOptions& options) {
   if (options.list) return ListParameters();
   tracking::TuneJobOptions job;
   job.dataset_dir = options.dataset;
+  job.dataset.follow_links = options.follow_links;
   job.variant = options.tracker;
   job.start_file = options.start;
   job.search.parameters = options.params;
@@ -155,6 +157,7 @@ void RegisterTuneCommand(CLI::App& app, Action& action) {
   sub->add_option("--dataset",
                   options->dataset,
                   "The tune split: DIR/<seq>/ and DIR/manifest.json (or manifest.csv)");
+  AddFollowLinksFlag(sub, &options->follow_links);
   sub->add_option("--out", options->out, "Folder for params.json and tune_log.tsv");
   sub->add_option("--tracker",
                   options->tracker,

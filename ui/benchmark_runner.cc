@@ -1,6 +1,7 @@
 #include "ui/benchmark_runner.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDesktopServices>
 #include <QDialog>
 #include <QDir>
@@ -176,6 +177,7 @@ bool BenchmarkRunner::Start(const Request& request) {
   if (dataset_mode) {
     options.dataset_dir = request.dataset_dir.toStdString();
     options.results_dir = request.results_dir.toStdString();
+    options.dataset.follow_links = request.follow_links;
   } else {
     // A copy of what is loaded (boxes only: the reading and scoring are the
     // job's); staged in a fresh temporary folder that the job removes.
@@ -241,7 +243,16 @@ bool BenchmarkRunner::Start(const Request& request) {
       [this, outcome, report_dir, title](bool ok, bool cancelled, const QString& error) {
         if (!error.isEmpty()) {
           tracking::LogError("benchmark: " + error.toStdString());
-          emit failed(title, tr("The benchmark failed: %1").arg(error));
+          QString text = tr("The benchmark failed: %1").arg(error);
+          // ReadDataset's refusal of a sequence linked from outside names
+          // the command line's flag; the dialog's box is the GUI's.
+          if (error.contains(QLatin1String("--follow-links"))) {
+            text +=
+                tr("\n\nTo read sequences linked from outside the dataset folder, "
+                   "tick “Read sequences linked from outside the dataset” in "
+                   "Tracker ▸ Benchmark… and start it again.");
+          }
+          emit failed(title, text);
           return;
         }
         if (cancelled || !ok || !outcome->report) {
@@ -353,8 +364,16 @@ void BenchmarkRunner::ShowDialog() {
                                          suggested.report_dir,
                                          QString(),
                                          tr("Write the HTML report into"));
+  auto* follow_links =
+      new QCheckBox(tr("Read sequences linked from outside the dataset"), &dialog);
+  follow_links->setObjectName("benchmarkFollowLinks");
+  follow_links->setToolTip(
+      tr("A dataset's sequence folders may be symlinks to folders elsewhere (how splits "
+         "are assembled). They are refused unless this is ticked, so that a downloaded "
+         "dataset cannot make the tool read outside the folder you chose."));
   auto* form = new QFormLayout;
   form->addRow(tr("Dataset"), dataset_row);
+  form->addRow(QString(), follow_links);
   form->addRow(tr("Results"), results_row);
   form->addRow(tr("Report folder"), report_row);
   if (!ExecFormDialog(dialog, form,
@@ -363,7 +382,10 @@ void BenchmarkRunner::ShowDialog() {
                          "empty to evaluate the results loaded over the open sequence."))) {
     return;
   }
-  Start({dataset->text().trimmed(), results->text().trimmed(), report->text().trimmed()});
+  Start({dataset->text().trimmed(),
+         results->text().trimmed(),
+         report->text().trimmed(),
+         follow_links->isChecked()});
 }
 
 }  // namespace rgbd::ui

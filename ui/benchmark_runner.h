@@ -36,6 +36,9 @@ class BenchmarkRunner : public QObject {
     QString results_dir;
     // Where index.html goes; empty: DefaultReportDir().
     QString report_dir;
+    // Read the dataset's sequence folders that are symlinks to folders
+    // outside it (tracking::DatasetOptions::follow_links); refused otherwise.
+    bool follow_links = false;
   };
 
   BenchmarkRunner(SequenceController* sequence,
@@ -54,7 +57,8 @@ class BenchmarkRunner : public QObject {
   // Starts the evaluation; false (with failed()) when it cannot start: no
   // results loaded (and no dataset), a missing folder, another job running.
   // Bad input found by the job (a malformed results file, an unreadable
-  // dataset) comes as failed() naming the file.
+  // dataset) comes as failed() naming the file; a sequence linked from
+  // outside the dataset (without follow_links) says how to allow it.
   bool Start(const Request& request);
 
   // What the dialog proposes: the open sequence's parent when it holds a

@@ -1,19 +1,25 @@
 // The command-line contract of DESIGN.md section 8, on the real binary.
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "tests/app/run_rgbdtrack.h"
 #include "tests/test_support.h"
+#include "tests/tracking/synth/synth_fixtures.h"
+#include "tracking/io/dataset.h"
 #include "tracking/io/ptb_format.h"
 #include "tracking/io/sequence.h"
 
 namespace rgbd {
 namespace {
+
+namespace fs = std::filesystem;
 
 using test::CommandRun;
 using test::RunRgbdtrack;
@@ -140,6 +146,69 @@ TEST(CliTest, CiRunsTheReadmeTestCommand) {
   const std::string command = readme.substr(at, readme.find('\n', at) - at);
   EXPECT_NE(ci.find("\n" + command + "\n"), std::string::npos)
       << ".ci/run does not run: " << command;
+}
+
+// Issue 15: every command that reads a dataset refuses one whose sequence
+// folders are symlinks to folders outside it, naming the link and the flag,
+// and reads it with --follow-links; a link inside the dataset needs none.
+TEST(CliTest, EveryDatasetCommandRefusesSequencesLinkedFromOutsideUnlessFollowLinks) {
+  test::TempDir dir;
+  const fs::path store = dir / "store";
+  ASSERT_TRUE(tracking::testing::WriteTinyDataset(store,
+                                                  {{"a", 1}, {"b", 2}},
+                                                  160,
+                                                  120,
+                                                  6,
+                                                  /*textured_target=*/true));
+  const fs::path split = dir / "split";
+  fs::create_directories(split);
+  fs::create_directory_symlink(store / "a", split / "a");
+  fs::create_directory_symlink(store / "b", split / "b");
+  tracking::WriteManifest(split / "manifest.json", {{"a", {"human"}}, {"b", {"human"}}});
+  const std::string results = (dir / "results").string();
+  const std::string on_split = " --dataset " + split.string();
+  // Each command as it reads the split; the results come from `track`.
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"track", "track --tracker csrt" + on_split + " --out " + results},
+      {"eval", "eval" + on_split + " --results " + results},
+      {"tune",
+       "tune" + on_split + " --out " + (dir / "tuned").string() +
+           " --params alpha --rounds 1 --threads 1"},
+      {"effort", "effort --tracker csrt" + on_split},
+      {"convert", "convert" + on_split + " --to vot --out " + (dir / "vot").string()},
+  };
+  const std::string refused = (split / "a").string() + ": a symlink to " +
+                              fs::weakly_canonical(store / "a").string() +
+                              ", outside the dataset folder " + split.string() +
+                              "; refused";
+  for (const auto& [name, command] : commands) {
+    const CommandRun help = RunRgbdtrack(name + " --help");
+    EXPECT_NE(help.out.find("--follow-links"), std::string::npos)
+        << name << ": " << help.out;
+    const CommandRun followed = RunRgbdtrack(command + " --follow-links");
+    EXPECT_EQ(followed.status, 0) << command << ": " << followed.output;
+    const CommandRun run = RunRgbdtrack(command);
+    EXPECT_NE(run.status, 0) << command << ": " << run.output;
+    EXPECT_NE(run.err.find(refused), std::string::npos) << command << ": " << run.err;
+    EXPECT_NE(run.err.find("pass --follow-links"), std::string::npos) << run.err;
+  }
+  EXPECT_TRUE(fs::is_regular_file(dir / "results" / "csrt" / "a.txt"));
+
+  // A link whose target is inside the dataset folder is read without the flag.
+  const fs::path inner = dir / "inner";
+  ASSERT_TRUE(tracking::testing::WriteTinyDataset(inner / "pool",
+                                                  {{"c", 3}},
+                                                  160,
+                                                  120,
+                                                  6,
+                                                  /*textured_target=*/true));
+  fs::create_directory_symlink("pool/c", inner / "c");
+  tracking::WriteManifest(inner / "manifest.json", {{"c", {"human"}}});
+  const CommandRun inside =
+      RunRgbdtrack("convert --dataset " + inner.string() + " --to vot --out " +
+                   (dir / "vot_inside").string());
+  EXPECT_EQ(inside.status, 0) << inside.output;
+  EXPECT_TRUE(fs::is_directory(dir / "vot_inside" / "c")) << inside.output;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // HTML report with a section a tracker, the (injected) opener, the Failures
 // dock's link to a tracker's section, and a bad results file.
 #include <QAction>
+#include <QCheckBox>
 #include <QDialog>
 #include <QLabel>
 #include <QLineEdit>
@@ -149,7 +150,7 @@ TEST_F(BenchmarkTest,
   EXPECT_TRUE(window.benchmark()->SuggestedRequest().dataset_dir.isEmpty());
 
   QSignalSpy written(window.benchmark(), &BenchmarkRunner::reportWritten);
-  ASSERT_TRUE(window.benchmark()->Start({QString(), QString(), Q(report)}));
+  ASSERT_TRUE(window.benchmark()->Start({QString(), QString(), Q(report), false}));
   ASSERT_TRUE(written.wait(60000));
   const std::string html = test::ReadFile(report / "index.html");
   EXPECT_NE(html.find("id=\"tracker-kcf\""), std::string::npos);
@@ -182,7 +183,7 @@ TEST_F(BenchmarkTest, ABadResultsFileIsAnErrorNamingItAndOpensNothing) {
   test::WriteFile(bad, "4,5,14,13,0\n5,5,15,13,0\n6,5,x,13,0\n");
   QSignalSpy finished(window.jobs(), &JobRunner::finished);
   QSignalSpy failed(window.benchmark(), &BenchmarkRunner::failed);
-  ASSERT_TRUE(window.benchmark()->Start({Q(dataset), Q(results), Q(report)}));
+  ASSERT_TRUE(window.benchmark()->Start({Q(dataset), Q(results), Q(report), false}));
   ASSERT_TRUE(finished.wait(60000));
   ASSERT_EQ(failed.count(), 1);
   auto* box = window.findChild<QMessageBox*>("errorBox");
@@ -197,11 +198,65 @@ TEST_F(BenchmarkTest, ABadResultsFileIsAnErrorNamingItAndOpensNothing) {
   // A results folder that does not exist: said at once, naming it.
   failed.clear();
   const auto nowhere = dir / "nowhere";
-  EXPECT_FALSE(window.benchmark()->Start({Q(dataset), Q(nowhere), Q(report)}));
+  EXPECT_FALSE(window.benchmark()->Start({Q(dataset), Q(nowhere), Q(report), false}));
   ASSERT_EQ(failed.count(), 1);
   EXPECT_TRUE(failed.at(0).at(1).toString().contains(Q(nowhere)))
       << Str(failed.at(0).at(1).toString());
   EXPECT_FALSE(window.jobs()->IsRunning());
+}
+
+// Issue 15: a dataset whose sequence folders are symlinks to folders outside
+// it is refused by the job, the message naming the link and saying how to
+// allow it; the dialog's "Read sequences linked from outside the dataset"
+// (unticked by default) reads it.
+TEST_F(BenchmarkTest, SequencesLinkedFromOutsideTheDatasetNeedTheDialogsBox) {
+  const auto linked = dir / "linked";
+  std::filesystem::create_directories(linked);
+  for (const char* name : {"tiny", "other"}) {
+    std::filesystem::create_directory_symlink(dataset / name, linked / name);
+  }
+  tracking::WriteManifest(linked / "manifest.json",
+                          {{"tiny", {"rigid"}}, {"other", {"human"}}});
+  QSignalSpy finished(window.jobs(), &JobRunner::finished);
+  QSignalSpy failed(window.benchmark(), &BenchmarkRunner::failed);
+  ASSERT_TRUE(window.benchmark()->Start({Q(linked), Q(results), Q(report), false}));
+  ASSERT_TRUE(finished.wait(60000));
+  ASSERT_EQ(failed.count(), 1);
+  const QString text = failed.at(0).at(1).toString();
+  EXPECT_TRUE(text.contains(Q(linked / "tiny") + ": a symlink to")) << Str(text);
+  EXPECT_TRUE(text.contains("outside the dataset folder " + Q(linked))) << Str(text);
+  EXPECT_TRUE(text.contains("tick “Read sequences linked from outside the dataset”"))
+      << Str(text);
+  if (auto* box = window.findChild<QMessageBox*>("errorBox")) box->close();
+  EXPECT_FALSE(std::filesystem::exists(report / "index.html"));
+
+  QSignalSpy written(window.benchmark(), &BenchmarkRunner::reportWritten);
+  bool answered = false;
+  bool ticked_by_default = true;
+  std::function<void()> answer = [&] {
+    auto* dialog = window.findChild<QDialog*>("benchmarkDialog");
+    if (!dialog || !dialog->isVisible()) {
+      QTimer::singleShot(20, answer);
+      return;
+    }
+    dialog->findChild<QLineEdit*>("benchmarkDataset")->setText(Q(linked));
+    dialog->findChild<QLineEdit*>("benchmarkResults")->setText(Q(results));
+    dialog->findChild<QLineEdit*>("benchmarkReport")->setText(Q(report));
+    auto* follow = dialog->findChild<QCheckBox*>("benchmarkFollowLinks");
+    if (follow) {
+      ticked_by_default = follow->isChecked();
+      follow->setChecked(true);
+    }
+    answered = true;
+    dialog->accept();
+  };
+  QTimer::singleShot(0, answer);
+  QTest::keyClick(&window, Qt::Key_B, Qt::ControlModifier);
+  ASSERT_TRUE(answered);
+  EXPECT_FALSE(ticked_by_default);
+  ASSERT_TRUE(written.count() > 0 || written.wait(60000));
+  EXPECT_TRUE(std::filesystem::exists(report / "index.html"));
+  EXPECT_EQ(failed.count(), 1);
 }
 
 TEST_F(BenchmarkTest, WithoutResultsOrGroundTruthNothingStarts) {

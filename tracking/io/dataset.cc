@@ -177,6 +177,27 @@ bool HasGroundTruth(const std::filesystem::path& dir) {
   return IsFile(dir / (SequenceNameOf(dir) + ".txt")) || IsFile(dir / "groundtruth.txt");
 }
 
+// Refuses a sequence folder DIR/<name> that is a symlink resolving outside
+// DIR, unless links are followed. Only the link itself is looked at (lstat
+// and the resolution of its path): nothing inside it is opened.
+void CheckSequenceLink(const std::filesystem::path& dataset_dir,
+                       const std::filesystem::path& sequence_dir,
+                       const DatasetOptions& options) {
+  if (options.follow_links) return;
+  std::error_code ec;
+  // A plain name that is no symlink is a child of the dataset folder.
+  if (!std::filesystem::is_symlink(sequence_dir, ec)) return;
+  const std::filesystem::path target =
+      std::filesystem::weakly_canonical(sequence_dir, ec);
+  // A loop does not resolve: the caller says it is not a folder.
+  if (ec || IsInsideFolder(sequence_dir, dataset_dir)) return;
+  throw DataError(sequence_dir.string(),
+                  "a symlink to " + Excerpt(target.string(), 200) +
+                      ", outside the dataset folder " + dataset_dir.string() +
+                      "; refused (pass --follow-links to read sequences linked from "
+                      "elsewhere)");
+}
+
 }  // namespace
 
 const std::vector<std::string>& TableCategories() {
@@ -250,7 +271,8 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
     RequireFileIfPresent(dir / name);
     // A dataset's list is its own: a symlink out of the folder is refused
     // before it is read, as a sequence's metadata files are. (Its sequence
-    // folders may be symlinks: that is how splits are assembled.)
+    // folders may be symlinks out, the way splits are assembled, when
+    // options.follow_links says so: CheckSequenceLink.)
     std::error_code ec;
     if (std::filesystem::is_symlink(dir / name, ec) && !IsInsideFolder(dir / name, dir)) {
       throw DataError((dir / name).string(),
@@ -292,6 +314,9 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
     DatasetSequence sequence;
     sequence.name = entry.name;
     sequence.dir = dir / entry.name;
+    // Before the folder is looked into: a sequence linked from outside the
+    // dataset fails the whole read, as a missing one does.
+    CheckSequenceLink(dir, sequence.dir, options);
     if (!IsFolder(sequence.dir)) {
       throw DataError(listed_in.string(),
                       "sequence \"" + entry.name + "\" is listed but " +

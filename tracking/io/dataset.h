@@ -56,6 +56,12 @@ struct DatasetOptions {
   // The paper gives no threshold (its per-sequence speeds range from 0.057 to
   // 0.599); 0.3 is our choice, near the middle of that range.
   double fast_speed = 0.3;
+  // Read sequence folders that are symlinks to folders outside the dataset
+  // folder (how splits are assembled from links). Off by default: a dataset
+  // downloaded from elsewhere must not make the tool read outside the folder
+  // the user chose. Files inside each sequence are checked against that
+  // sequence's own (resolved) folder either way.
+  bool follow_links = false;
 
   // fast_speed in (0, 1).
   bool Check() const;
@@ -83,7 +89,10 @@ struct Dataset {
 // name a line), else takes every subfolder that holds a ground truth, by
 // name. Without a manifest, categories come from <seq>/attributes.json (as
 // the PTB writer stores them) when present. Throws DataError when DIR is not
-// a folder, a listed sequence has no folder, or no sequence is found.
+// a folder, a listed sequence has no folder, or no sequence is found; and,
+// unless options.follow_links, when a sequence folder (listed, or found by
+// listing) is a symlink that resolves outside DIR: the whole read is refused,
+// as for a missing sequence, before any file of that sequence is opened.
 Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& options = {});
 
 // The ground-truth file of a sequence folder: <seq>/<seq>.txt (PTB) or

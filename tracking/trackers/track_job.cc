@@ -161,7 +161,7 @@ std::optional<TrackRun> TrackJob::Run(const ProgressCallback& progress) const {
 
 bool TrackBatchOptions::Check() const {
   return !dataset_dir.empty() && !results_dir.empty() && !trackers.empty() &&
-         num_threads >= 0 && shard.Check();
+         dataset.Check() && num_threads >= 0 && shard.Check();
 }
 
 TrackBatchJob::TrackBatchJob(TrackBatchOptions options) : options_(std::move(options)) {}
@@ -178,7 +178,7 @@ std::optional<TrackBatchReport> TrackBatchJob::Run(const ProgressCallback& progr
     }
     report.trackers.push_back(canonical);
   }
-  Dataset dataset = ReadDataset(options_.dataset_dir);
+  Dataset dataset = ReadDataset(options_.dataset_dir, options_.dataset);
   if (options_.shard.count > 1) {
     std::vector<DatasetSequence> kept;
     for (std::size_t i = 0; i < dataset.sequences.size(); ++i) {

@@ -10,6 +10,7 @@
 
 #include "tracking/core/progress.h"
 #include "tracking/core/shard.h"
+#include "tracking/io/dataset.h"
 #include "tracking/io/ptb_format.h"
 #include "tracking/io/sequence.h"
 #include "tracking/trackers/tracker.h"
@@ -129,6 +130,8 @@ class TrackJob {
 struct TrackBatchOptions {
   // DIR/<seq>/ and a manifest (see ReadDataset).
   std::filesystem::path dataset_dir;
+  // How the dataset is read (follow_links; the categories are not used).
+  DatasetOptions dataset;
   // Names of TrackerNames(), any case; results go under their lower-case
   // name.
   std::vector<std::string> trackers;

@@ -12,14 +12,14 @@
 namespace rgbd::tracking {
 
 bool ConfigEvaluationOptions::Check() const {
-  return !dataset_dir.empty() && IsBaselineVariant(variant) && max_sequences >= 0 &&
-         num_threads >= 0 && evaluation.Check();
+  return !dataset_dir.empty() && dataset.Check() && IsBaselineVariant(variant) &&
+         max_sequences >= 0 && num_threads >= 0 && evaluation.Check();
 }
 
 ConfigEvaluator::ConfigEvaluator(ConfigEvaluationOptions options)
     : options_(std::move(options)) {
   if (!options_.Check()) throw std::invalid_argument("ConfigEvaluator: invalid options");
-  Dataset dataset = ReadDataset(options_.dataset_dir);
+  Dataset dataset = ReadDataset(options_.dataset_dir, options_.dataset);
   sequences_ = std::move(dataset.sequences);
   if (options_.max_sequences > 0 &&
       options_.max_sequences < static_cast<int>(sequences_.size())) {

@@ -22,6 +22,8 @@ namespace rgbd::tracking {
 struct ConfigEvaluationOptions {
   // DIR/<seq>/ and a manifest (see ReadDataset).
   std::filesystem::path dataset_dir;
+  // How the dataset is read (follow_links).
+  DatasetOptions dataset;
   // The baseline variant the configurations are options of; it names the
   // trackers (CreateTunedBaselineTracker).
   std::string variant = "rgbdocc";

@@ -24,8 +24,9 @@ std::string Points(double fraction, int decimals) {
 }  // namespace
 
 bool TuneJobOptions::Check() const {
-  return !dataset_dir.empty() && IsBaselineVariant(variant) && search.Check() &&
-         max_sequences >= 0 && num_threads >= 0 && fit_recovery_rounds >= 0;
+  return !dataset_dir.empty() && dataset.Check() && IsBaselineVariant(variant) &&
+         search.Check() && max_sequences >= 0 && num_threads >= 0 &&
+         fit_recovery_rounds >= 0;
 }
 
 TuneJob::TuneJob(TuneJobOptions options) : options_(std::move(options)) {}
@@ -64,6 +65,7 @@ std::optional<TuneReport> TuneJob::Run(const TuneProgressCallback& progress) con
   }
   ConfigEvaluationOptions evaluation;
   evaluation.dataset_dir = options_.dataset_dir;
+  evaluation.dataset = options_.dataset;
   evaluation.variant = variant;
   evaluation.max_sequences = options_.max_sequences;
   evaluation.num_threads = options_.num_threads;

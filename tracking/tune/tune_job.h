@@ -19,6 +19,9 @@ namespace rgbd::tracking {
 
 struct TuneJobOptions {
   std::filesystem::path dataset_dir;
+  // How the dataset is read: only follow_links is used (the tune split's
+  // categories play no part in the search).
+  DatasetOptions dataset;
   // A baseline variant: its defaults are the start, unless start_file.
   std::string variant = "rgbdocc";
   // A parameter file whose values override the variant's defaults at the

@@ -122,20 +122,137 @@ TEST(DatasetTest, AManifestThatIsNotAFileIsRefusedByName) {
 
 // A manifest that is a symlink out of the dataset folder was read (one
 // naming /etc/passwd's lines as sequences); a sequence folder that is a
-// symlink is followed, as the tune and test splits' subsets are made.
+// symlink out is followed when asked (follow_links), as the tune and test
+// splits' subsets are made.
 TEST(DatasetTest, AManifestLinkedFromOutsideIsRefused) {
   test::TempDir outside;
   test::WriteFile(outside / "manifest.json", R"({"sequences": [{"name": "a"}]})");
   test::TempDir dir;
   MakePtbSequence(outside / "a", {Box{1, 2, 3, 4}});
   fs::create_directory_symlink(outside / "a", dir / "a");
-  EXPECT_EQ(ReadDataset(dir.path()).sequences.size(), 1u);  // the folder, linked
+  DatasetOptions follow;
+  follow.follow_links = true;
+  EXPECT_EQ(ReadDataset(dir.path(), follow).sequences.size(), 1u);  // the folder, linked
   fs::create_symlink(outside / "manifest.json", dir / "manifest.json");
   ExpectDataError([&] { ReadDataset(dir.path()); }, "manifest.json");
   fs::remove(dir / "manifest.json");
   test::WriteFile(dir / "real.json", R"({"sequences": [{"name": "a"}]})");
   fs::create_symlink("real.json", dir / "manifest.json");  // inside: fine
-  EXPECT_EQ(ReadDataset(dir.path()).sequences.size(), 1u);
+  EXPECT_EQ(ReadDataset(dir.path(), follow).sequences.size(), 1u);
+}
+
+// Expects ReadDataset(dir, options) to refuse the sequence folder dir/name,
+// a symlink to `target` outside dir, naming the link, its target, the
+// dataset folder and the flag that allows it.
+void ExpectLinkRefused(const fs::path& dir,
+                       const std::string& name,
+                       const fs::path& target,
+                       const DatasetOptions& options = {}) {
+  try {
+    ReadDataset(dir, options);
+    ADD_FAILURE() << "no DataError for " << name;
+  } catch (const DataError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.file(), (dir / name).string()) << what;
+    EXPECT_NE(what.find("a symlink to " + fs::weakly_canonical(target).string()),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("outside the dataset folder " + dir.string()), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("--follow-links"), std::string::npos) << what;
+  }
+}
+
+// Issue 15: a downloaded dataset's sequence folder that is a symlink to a
+// folder elsewhere (/home/..., /etc) was followed silently. It is refused,
+// whichever list names it, and the whole read fails as for a missing
+// sequence; follow_links reads it.
+TEST(DatasetTest, ASequenceFolderLinkedFromOutsideIsRefusedUnlessLinksAreFollowed) {
+  test::TempDir outside;
+  MakePtbSequence(outside / "b", {Box{1, 2, 3, 4}, Box{2, 2, 3, 4}});
+  test::TempDir dir;
+  MakePtbSequence(dir / "a", {Box{1, 2, 3, 4}});
+  fs::create_directory_symlink(outside / "b", dir / "b");
+  DatasetOptions follow;
+  follow.follow_links = true;
+
+  // Found by listing the folder.
+  ExpectLinkRefused(dir.path(), "b", outside / "b");
+  Dataset read = ReadDataset(dir.path(), follow);
+  ASSERT_EQ(read.sequences.size(), 2u);
+  EXPECT_EQ(read.sequences[1].name, "b");
+  EXPECT_EQ(read.sequences[1].dir, dir / "b");
+  EXPECT_EQ(ReadGroundTruth(read.sequences[1].dir).size(), 2u);
+
+  // Named by list.txt.
+  test::WriteFile(dir / "list.txt", "a\nb\n");
+  ExpectLinkRefused(dir.path(), "b", outside / "b");
+  EXPECT_EQ(ReadDataset(dir.path(), follow).sequences.size(), 2u);
+
+  // Named by a manifest, even one that lists only the linked sequence; the
+  // other options do not change it.
+  WriteManifest(dir / "manifest.json", {{"b", {"rigid"}}});
+  DatasetOptions derive;
+  derive.derive_speed = true;
+  ExpectLinkRefused(dir.path(), "b", outside / "b", derive);
+  derive.follow_links = true;
+  read = ReadDataset(dir.path(), derive);
+  ASSERT_EQ(read.sequences.size(), 1u);
+  EXPECT_TRUE(read.sequences[0].speed.has_value());
+
+  // A link through a link inside that ends outside is outside.
+  fs::remove(dir / "manifest.json");
+  fs::remove(dir / "list.txt");
+  fs::remove(dir / "b");
+  fs::create_directory_symlink(outside.path(), dir / ".out");  // hidden: not listed
+  fs::create_directory_symlink(dir / ".out" / "b", dir / "b");
+  ExpectLinkRefused(dir.path(), "b", outside / "b");
+}
+
+// A link whose target is inside the dataset folder (a split that renames or
+// aliases its own sequences) needs no flag, relative or absolute; nor does a
+// dataset folder that is itself reached through a symlink.
+TEST(DatasetTest, ASequenceFolderLinkedFromInsideIsRead) {
+  test::TempDir root;
+  const fs::path dir = root / "dataset";
+  // (A PTB ground truth is named after the folder's name, the link's.)
+  MakePtbSequence(dir / "store" / "a", {Box{1, 2, 3, 4}});
+  MakePtbSequence(dir / "store" / "b", {Box{1, 2, 3, 4}});
+  fs::create_directory_symlink("store/a", dir / "a");
+  fs::create_directory_symlink(dir / "store" / "b", dir / "b");
+  WriteManifest(dir / "manifest.json", {{"a", {}}, {"b", {}}});
+  Dataset read = ReadDataset(dir);
+  ASSERT_EQ(read.sequences.size(), 2u);
+  EXPECT_EQ(read.sequences[0].dir, dir / "a");
+  fs::create_directory_symlink(dir, root / "alias");
+  read = ReadDataset(root / "alias");
+  ASSERT_EQ(read.sequences.size(), 2u);
+  EXPECT_EQ(ReadGroundTruth(read.sequences[1].dir).size(), 1u);
+}
+
+// The refusal comes before anything inside the linked folder is opened: its
+// attributes.json and ground truth are decoys that fail differently when
+// read (as they are with follow_links).
+TEST(DatasetTest, ALinkedSequenceIsRefusedBeforeItsFilesAreOpened) {
+  test::TempDir outside;
+  fs::create_directories(outside / "b");
+  test::WriteFile(outside / "b" / "b.txt", "not a ground truth\n");
+  test::WriteFile(outside / "b" / "attributes.json", "{ not json");
+  test::TempDir dir;
+  MakePtbSequence(dir / "a", {Box{1, 2, 3, 4}, Box{1, 2, 3, 4}});
+  fs::create_directory_symlink(outside / "b", dir / "b");
+  DatasetOptions options;
+  options.derive_speed = true;
+  ExpectLinkRefused(dir.path(), "b", outside / "b", options);
+  // Followed, the decoys are read and refused by name.
+  options.follow_links = true;
+  ExpectDataError([&] { ReadDataset(dir.path(), options); }, "attributes.json");
+  // With a manifest attributes.json is not read, the ground truth is.
+  WriteManifest(dir / "manifest.json", {{"a", {}}, {"b", {}}});
+  options.follow_links = false;
+  ExpectLinkRefused(dir.path(), "b", outside / "b", options);
+  options.follow_links = true;
+  ExpectDataError([&] { ReadDataset(dir.path(), options); }, "b.txt");
 }
 
 // Words outside the table are named for the first five; a binary manifest
