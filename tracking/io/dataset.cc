@@ -11,6 +11,7 @@
 #include "tracking/core/data_error.h"
 #include "tracking/core/logging.h"
 #include "tracking/core/text_io.h"
+#include "tracking/io/frame_loader.h"
 #include "tracking/io/json_file.h"
 #include "tracking/io/sequence_info.h"
 #include "tracking/io/vot_format.h"
@@ -324,6 +325,8 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
     }
     sequence.categories = std::move(entry.categories);
     if (from_listing && IsFile(sequence.dir / "attributes.json")) {
+      // Read here, not through ReadSequenceInfo: confined to the sequence.
+      RequireInSequence(sequence.dir / "attributes.json", sequence.dir);
       sequence.categories = ReadAttributes(sequence.dir / "attributes.json");
     }
     if (options.derive_speed) {
@@ -360,6 +363,8 @@ std::filesystem::path GroundTruthFile(const std::filesystem::path& sequence_dir)
 
 std::vector<MaybeBox> ReadGroundTruth(const std::filesystem::path& sequence_dir) {
   const std::filesystem::path file = GroundTruthFile(sequence_dir);
+  // Read without ReadSequenceInfo's checks: a symlink out is refused here.
+  RequireInSequence(file, sequence_dir);
   if (file.filename() == "groundtruth.txt") return ReadVotGroundTruth(file);
   return ReadPtbGroundTruth(file);
 }

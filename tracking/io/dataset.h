@@ -101,7 +101,8 @@ Dataset ReadDataset(const std::filesystem::path& dir, const DatasetOptions& opti
 std::filesystem::path GroundTruthFile(const std::filesystem::path& sequence_dir);
 
 // Reads the ground truth of a sequence folder without its frames (frames.json
-// and the images are not needed). Throws DataError.
+// and the images are not needed). Throws DataError, also when the file is a
+// symlink that lies outside the sequence folder.
 std::vector<MaybeBox> ReadGroundTruth(const std::filesystem::path& sequence_dir);
 
 // The paper's target speed (section 4.2): the maximum over consecutive

@@ -230,6 +230,36 @@ TEST(DatasetTest, ASequenceFolderLinkedFromInsideIsRead) {
   EXPECT_EQ(ReadGroundTruth(read.sequences[1].dir).size(), 1u);
 }
 
+// ReadDataset reads a sequence's attributes.json and (derive_speed) its
+// ground truth itself, not through ReadSequenceInfo's checks: a symlink
+// from either out of the sequence folder was read (and its first bytes
+// quoted in the error). Both are refused, links followed or not.
+TEST(DatasetTest, AMetadataFileLinkedFromOutsideItsSequenceIsRefused) {
+  test::TempDir outside;
+  test::WriteFile(outside / "secret.json", "{ secret");
+  WritePtbGroundTruth(outside / "truth.txt", {Box{1, 2, 3, 4}, Box{2, 2, 3, 4}});
+  test::TempDir dir;
+  MakePtbSequence(dir / "a", {Box{1, 2, 3, 4}});
+  fs::create_symlink(outside / "secret.json", dir / "a" / "attributes.json");
+  for (const bool follow_links : {false, true}) {
+    DatasetOptions options;
+    options.follow_links = follow_links;
+    ExpectDataError([&] { ReadDataset(dir.path(), options); }, "a/attributes.json");
+  }
+  fs::remove(dir / "a" / "attributes.json");
+  fs::remove(dir / "a" / "a.txt");
+  fs::create_symlink(outside / "truth.txt", dir / "a" / "a.txt");
+  ExpectDataError([&] { ReadGroundTruth(dir / "a"); }, "a/a.txt");
+  DatasetOptions derive;
+  derive.derive_speed = true;
+  ExpectDataError([&] { ReadDataset(dir.path(), derive); }, "a/a.txt");
+  // Inside the sequence, a link is read.
+  fs::remove(dir / "a" / "a.txt");
+  WritePtbGroundTruth(dir / "a" / "truth.txt", {Box{1, 2, 3, 4}, Box{2, 2, 3, 4}});
+  fs::create_symlink("truth.txt", dir / "a" / "a.txt");
+  EXPECT_EQ(ReadGroundTruth(dir / "a").size(), 2u);
+}
+
 // The refusal comes before anything inside the linked folder is opened: its
 // attributes.json and ground truth are decoys that fail differently when
 // read (as they are with follow_links).
