@@ -56,6 +56,7 @@ bool BaselineOptions::Check() const {
          unit(update_anchor_min_confidence) && unit(occlusion_enter) &&
          unit(occlusion_max_confidence) && unit(lost_confidence) && recover_min_area >= 0.0 &&
          recover_sure_confidence >= recover_min_confidence &&
+         unit(visible_part_candidate_confidence) &&
          min_agreement_share > 0.0 && min_agreement_share <= 1.0 &&
          unit(recover_max_occluder_overlap) && unit(recover_min_confidence) &&
          recovery_search_factor >= 1.0 && recovery_search_growth >= 0.0 &&
@@ -558,13 +559,17 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
 
   // The recovery test of section 2.2.
   const Candidate* recovered = nullptr;
+  const Candidate* hint = nullptr;
   DepthGaussian recovered_depth;
   double recovered_score = 0.0;
   for (size_t i = 0; i < candidates.size(); ++i) {
     const Candidate& c = candidates[i];
     // The hand-set test rejects a weak detection before its depth is fitted.
     if (!options_.learned_recovery && !record_recovery_candidates_ &&
-        c.detector < options_.recover_min_confidence) {
+        c.detector < (options_.visible_part_follows_candidates
+                          ? std::min(options_.recover_min_confidence,
+                                     options_.visible_part_candidate_confidence)
+                          : options_.recover_min_confidence)) {
       continue;
     }
     DepthGaussian own;
@@ -578,6 +583,12 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
       recovered_score = p;
       continue;
     }
+    // The candidate around which the visible part is sought if none recovers.
+    if (options_.visible_part_follows_candidates &&
+        e.detector >= options_.visible_part_candidate_confidence && AtTargetsOwnDepth(options_, e) &&
+        (!hint || c.detector > hint->detector)) {
+      hint = &c;
+    }
     if (!PassesRecoveryTest(e)) continue;
     if (!recovered || c.detector > recovered->detector) {
       recovered = &c;
@@ -587,7 +598,7 @@ TrackResult BaselineTracker::SearchWhileOccluded(const RgbdFrame& frame, const c
   if (!recovered) {
     state_.detector_confidence = 0.0;
     state_.outcome = BaselineState::Outcome::kOccluded;
-    return WhileOccluded(frame);
+    return WhileOccluded(frame, hint ? &hint->box : nullptr);
   }
   state_.occluded = false;
   state_.outcome = BaselineState::Outcome::kRecovered;
@@ -645,6 +656,11 @@ bool BaselineTracker::PassesRecoveryTest(const RecoveryEvidence& e) const {
   return PassesHandSetRecoveryTest(options_, e);
 }
 
+bool AtTargetsOwnDepth(const BaselineOptions& options, const RecoveryEvidence& e) {
+  return e.checked_depth && e.depth_valid && !e.at_occluder &&
+         e.depth_change < options.recover_overlap_waiver_depth_change;
+}
+
 bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvidence& e) {
   if (e.detector < options.recover_min_confidence) return false;
   // The candidate's own depth: the target may have moved in depth while
@@ -652,8 +668,7 @@ bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvi
   if (e.checked_depth && (!e.depth_valid || e.depth_change > 0.35 || e.at_occluder)) return false;
   // At the target's own depth: not the occluder, whatever its overlap with
   // the occluder's (loose) box.
-  const bool own_depth = e.checked_depth && e.depth_valid &&
-                         e.depth_change < options.recover_overlap_waiver_depth_change;
+  const bool own_depth = AtTargetsOwnDepth(options, e);
   // A sure detection there is the target coming out from behind the
   // occluder, however little of it shows yet.
   constexpr double kMinSureShare = 0.1;
@@ -665,16 +680,18 @@ bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvi
   return own_depth || e.occluder_overlap <= options.recover_max_occluder_overlap;
 }
 
-TrackResult BaselineTracker::WhileOccluded(const RgbdFrame& frame) const {
+TrackResult BaselineTracker::WhileOccluded(const RgbdFrame& frame, const Box* around) const {
   if (options_.report_visible_part && HasDepth(frame) && state_.target.IsValid()) {
     // A low confidence: depth alone found it, the detector did not.
     constexpr double kVisiblePartConfidence = 0.1;
-    if (const MaybeBox part = VisiblePart(frame)) return Output(*part, kVisiblePartConfidence);
+    if (const MaybeBox part = VisiblePart(frame, around ? *around : box_)) {
+      return Output(*part, kVisiblePartConfidence);
+    }
   }
   return TrackResult{std::nullopt, 0.0};
 }
 
-MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {
+MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame, const Box& around) const {
   const ScopedStage stage(Stage::kTighten);
   DepthModelOptions depth_options = options_.depth;
   depth_options.min_agreement = options_.visible_part_min_agreement;
@@ -686,7 +703,7 @@ MaybeBox BaselineTracker::VisiblePart(const RgbdFrame& frame) const {
           options_.depth.agree_sigmas * extent.sigma_mm) {
     return std::nullopt;
   }
-  const MaybeBox part = TightenToDepth(frame.depth, box_, extent, depth_options,
+  const MaybeBox part = TightenToDepth(frame.depth, around, extent, depth_options,
                                        options_.tighten_context, options_.tighten_min_fill);
   if (!part) return std::nullopt;
   if (state_.occluder_box && IntersectionArea(*part, *state_.occluder_box) > 0.9 * part->Area()) {

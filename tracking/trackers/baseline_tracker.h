@@ -174,6 +174,17 @@ struct BaselineOptions {
   // no box there is a miss. The models do not learn from it.
   bool report_visible_part = true;
   double visible_part_min_agreement = 0.1;
+  // While occluded and not recovered, the visible part is sought around
+  // the most confident candidate at the target's own depth (as the
+  // recovery test's own_depth: not the occluder's, within
+  // recover_overlap_waiver_depth_change) with c_d at least
+  // visible_part_candidate_confidence, instead of the box the state froze
+  // at its entry: the target walks on behind the occluder. Session 16's
+  // tune split (odd / even seeds): 72.9 % / 71.8 against 72.4 / 70.5 with
+  // the frozen box (0.1: 72.8 / 71.6; 0.3: 72.9 / 71.3; 0.45: 72.5 / 70.6);
+  // on seeds 201-300, not used to choose, 67.4 -> 68.8.
+  bool visible_part_follows_candidates = true;
+  double visible_part_candidate_confidence = 0.2;
   // While occluded the search region starts at this many times the target's
   // size around the occluder and the last box and grows by
   // recovery_search_growth a frame.
@@ -350,10 +361,10 @@ class BaselineTracker : public Tracker {
   TrackResult Output(const Box& box, double confidence) const;
   // While occluded: the box around what is visible of the target near
   // box_ (see report_visible_part), none when too little is.
-  MaybeBox VisiblePart(const RgbdFrame& frame) const;
+  MaybeBox VisiblePart(const RgbdFrame& frame, const Box& around) const;
   // The result of a frame in the occlusion state, the one that enters it
   // included: the visible part (report_visible_part), or none.
-  TrackResult WhileOccluded(const RgbdFrame& frame) const;
+  TrackResult WhileOccluded(const RgbdFrame& frame, const Box* around = nullptr) const;
   // Takes box_ and the target's depth as the reference of scale_from_depth.
   void SetReference();
   // The box to report for the tracked `box` (see tighten_output).
@@ -390,6 +401,9 @@ class BaselineTracker : public Tracker {
 // (section 2.2 with this project's additions; the learned test is
 // options.recovery_model).
 bool PassesHandSetRecoveryTest(const BaselineOptions& options, const RecoveryEvidence& e);
+// A candidate whose own depth is the target's: fitted, not the occluder's,
+// within recover_overlap_waiver_depth_change of the target's.
+bool AtTargetsOwnDepth(const BaselineOptions& options, const RecoveryEvidence& e);
 
 std::unique_ptr<Tracker> CreateBaselineTracker(const std::string& variant);
 

@@ -364,6 +364,63 @@ TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
   }
 }
 
+// The same bar in front of the left 60 % of the square, which then walks
+// right with the bar still in front of it: the strip in view moves away
+// from the box the occlusion state froze at its entry. The visible part is
+// sought around the most confident candidate at the target's own depth,
+// not that box: it stays on the strip.
+TEST(BaselineTrackerTest, TheVisiblePartFollowsTheTargetsCandidateBehindAMovingOccluder) {
+  const test::SquareScene scene;
+  const double side = test::SquareScene::kSide;
+  const auto render = [&](int i, MaybeBox* truth) {
+    const double shift = 2.0 * std::max(0, i - 15);
+    const Box square{100 + shift, 96, side, side};
+    RgbdFrame frame = scene.Render(square, i);
+    frame.depth.setTo(cv::Scalar(4000));
+    frame.depth(cv::Rect(static_cast<int>(square.x), 96, 48, 48)).setTo(cv::Scalar(2000));
+    const double progress = std::clamp((i - 5) / 10.0, 0.0, 1.0);
+    const int right =
+        static_cast<int>(std::lround(square.x - 10 + progress * (0.6 * side + 10)));
+    const cv::Rect bar = cv::Rect(right - 40, 60, 40, 120) & cv::Rect(0, 0, 320, 240);
+    if (!bar.empty()) {
+      frame.color(bar).setTo(cv::Scalar(90, 90, 90));
+      frame.depth(bar).setTo(cv::Scalar(1000));
+    }
+    const double left = std::max<double>(square.x, right);
+    *truth = Box{left, square.y, square.Right() - left, square.h};
+    return frame;
+  };
+  for (const bool follow : {true, false}) {
+    BaselineOptions options = BaselineVariant("rgbdocc");
+    options.visible_part_follows_candidates = follow;
+    // No recovery: the state keeps the box it froze at entry.
+    options.recover_min_confidence = 1.0;
+    options.recover_sure_confidence = 1.0;
+    BaselineTracker tracker(options);
+    MaybeBox truth;
+    tracker.Init(render(0, &truth), Box{100, 96, side, side});
+    int occluded = 0, good = 0, boxes = 0, frames = 0;
+    for (int i = 1; i < 50; ++i) {
+      const TrackResult r = tracker.Update(render(i, &truth));
+      if (i < 16) continue;
+      ++frames;
+      occluded += tracker.State().occluded;
+      boxes += r.box.has_value();
+      good += r.box && Iou(*r.box, *truth) >= 0.5;
+    }
+    std::printf("visible part around a candidate %d: occluded %d, box %d, overlap >= 0.5 %d "
+                "of %d frames\n",
+                follow, occluded, boxes, good, frames);
+    EXPECT_EQ(occluded, frames) << follow;
+    if (follow) {
+      EXPECT_GE(good, frames * 9 / 10);
+    } else {
+      // The frozen box holds the strip only until it has walked out of it.
+      EXPECT_LT(good, frames / 2);
+    }
+  }
+}
+
 // The recovery test's occluder-overlap bound keeps the occluder's edge from
 // being taken for the target; a candidate whose own depth is the target's
 // (within 10 %) and not the occluder's passes whatever its overlap with the
