@@ -307,6 +307,30 @@ TEST(BaselineTrackerTest, TargetWithoutDepthFallsBackOnColour) {
   }
 }
 
+// Frame i of a bar sliding in front of the left 60 % of `square` (a
+// SquareScene target at 2 m, 4 m behind it): the bar's right edge moves from
+// left of the square to 60 % across it over frames 5 to 15, then keeps that
+// place on the square. `truth` is the square's visible strip.
+RgbdFrame RenderBarOverSquare(const test::SquareScene& scene, const Box& square, int i,
+                              MaybeBox* truth) {
+  RgbdFrame frame = scene.Render(square, i);
+  frame.depth.setTo(cv::Scalar(4000));
+  frame.depth(cv::Rect(static_cast<int>(square.x), static_cast<int>(square.y),
+                       test::SquareScene::kSide, test::SquareScene::kSide))
+      .setTo(cv::Scalar(2000));
+  const double progress = std::clamp((i - 5) / 10.0, 0.0, 1.0);
+  const int right =
+      static_cast<int>(std::lround(square.x - 10 + progress * (0.6 * square.w + 10)));
+  const cv::Rect bar = cv::Rect(right - 40, 60, 40, 120) & cv::Rect(0, 0, 320, 240);
+  if (!bar.empty()) {
+    frame.color(bar).setTo(cv::Scalar(90, 90, 90));
+    frame.depth(bar).setTo(cv::Scalar(1000));
+  }
+  const double left = std::max<double>(square.x, right);
+  *truth = Box{left, square.y, square.Right() - left, square.h};
+  return frame;
+}
+
 // A bar slides in front of the left 60 % of a square and stays: the
 // occlusion state is entered, and the box reported is the square's visible
 // strip (the ground truth's convention), not none, on the frame that
@@ -315,23 +339,8 @@ TEST(BaselineTrackerTest, TargetWithoutDepthFallsBackOnColour) {
 TEST(BaselineTrackerTest, ReportsTheVisiblePartOfAHalfHiddenTarget) {
   const test::SquareScene scene;
   const Box square{136, 96, test::SquareScene::kSide, test::SquareScene::kSide};
-  const double hidden_w = 0.6 * square.w;
   const auto render = [&](int i, MaybeBox* truth) {
-    RgbdFrame frame = scene.Render(square, i);
-    frame.depth.setTo(cv::Scalar(4000));
-    frame.depth(cv::Rect(136, 96, 48, 48)).setTo(cv::Scalar(2000));
-    // The bar's right edge moves from left of the square to 60 % across it
-    // over frames 5 to 15.
-    const double progress = std::clamp((i - 5) / 10.0, 0.0, 1.0);
-    const int right = static_cast<int>(std::lround(square.x - 10 + progress * (hidden_w + 10)));
-    const cv::Rect bar = cv::Rect(right - 40, 60, 40, 120) & cv::Rect(0, 0, 320, 240);
-    if (!bar.empty()) {
-      frame.color(bar).setTo(cv::Scalar(90, 90, 90));
-      frame.depth(bar).setTo(cv::Scalar(1000));
-    }
-    const double left = std::max<double>(square.x, right);
-    *truth = Box{left, square.y, square.Right() - left, square.h};
-    return frame;
+    return RenderBarOverSquare(scene, square, i, truth);
   };
   for (const bool report : {true, false}) {
     BaselineOptions options = BaselineVariant("rgbdocc");
@@ -374,21 +383,7 @@ TEST(BaselineTrackerTest, TheVisiblePartFollowsTheTargetsCandidateBehindAMovingO
   const double side = test::SquareScene::kSide;
   const auto render = [&](int i, MaybeBox* truth) {
     const double shift = 2.0 * std::max(0, i - 15);
-    const Box square{100 + shift, 96, side, side};
-    RgbdFrame frame = scene.Render(square, i);
-    frame.depth.setTo(cv::Scalar(4000));
-    frame.depth(cv::Rect(static_cast<int>(square.x), 96, 48, 48)).setTo(cv::Scalar(2000));
-    const double progress = std::clamp((i - 5) / 10.0, 0.0, 1.0);
-    const int right =
-        static_cast<int>(std::lround(square.x - 10 + progress * (0.6 * side + 10)));
-    const cv::Rect bar = cv::Rect(right - 40, 60, 40, 120) & cv::Rect(0, 0, 320, 240);
-    if (!bar.empty()) {
-      frame.color(bar).setTo(cv::Scalar(90, 90, 90));
-      frame.depth(bar).setTo(cv::Scalar(1000));
-    }
-    const double left = std::max<double>(square.x, right);
-    *truth = Box{left, square.y, square.Right() - left, square.h};
-    return frame;
+    return RenderBarOverSquare(scene, Box{100 + shift, 96, side, side}, i, truth);
   };
   for (const bool follow : {true, false}) {
     BaselineOptions options = BaselineVariant("rgbdocc");
